@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.22)
+project(stereovp VERSION 0.1.0 LANGUAGES C CXX)
+
+# libsystemc-dev was built as C++17: any other standard fails at link time with
+# an undefined sc_api_version_2_3_4_cxx2017xxL symbol.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(STEREOVP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(STEREOVP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings apply to the project's own code only (Verilator's generated code has its own flags).
+set(STEREOVP_WARNINGS -Wall -Wextra)
+
+include(cmake/Dependencies.cmake)
+include(cmake/StereovpTest.cmake)
+
+enable_testing()
+include(GoogleTest)
+
+# Shared data (Middlebury pairs) lives beside the project; tests that need it are told where.
+set(STEREOVP_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Directory holding middlebury/<set>/ (read-only test data, never committed)")
+
+# The block diagram, in build order: golden reference first, then RTL, the TLM models,
+# the board top and CLI, then tests and benchmarks.
+add_subdirectory(models/golden)
+add_subdirectory(rtl)
+add_subdirectory(platform)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,36 @@
+# stereovp_add_test(<name> SOURCES <files...> [LIBS <targets...>] [SYSTEMC] [LABELS <labels...>]
+#                   [TIMEOUT <seconds>])
+#
+# One executable per test file. Plain tests link gtest_main and register each TEST through
+# gtest_discover_tests. SYSTEMC tests link GTest::gtest (never gtest_main: libsystemc.so defines
+# main(), and with gtest_main after it the binary would run no test and exit 0) plus
+# tests/support/sc_gtest_main.cpp, whose sc_main calls RUN_ALL_TESTS(); SystemC elaborates once
+# per process, so such a file is one CTest case.
+function(stereovp_add_test name)
+  cmake_parse_arguments(T "SYSTEMC" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  if(T_SYSTEMC)
+    add_executable(${name} ${T_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/sc_gtest_main.cpp)
+    target_link_libraries(${name} PRIVATE ${T_LIBS} stereovp_systemc GTest::gtest)
+  else()
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  endif()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_options(${name} PRIVATE ${STEREOVP_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    STEREOVP_SHARED_DATA="${STEREOVP_SHARED_DATA}"
+    STEREOVP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    STEREOVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if(T_SYSTEMC)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
+      ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1" LABELS "${T_LABELS};systemc")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+  endif()
+endfunction()

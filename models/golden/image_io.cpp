@@ -1,0 +1,100 @@
+#include "image_io.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "errors.h"
+
+namespace stereovp::golden {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void check_readable(const std::string& path, const std::string& role) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(role + " image '" + path + "' does not exist");
+  if (fs::is_directory(path, ec)) throw InputError(role + " image '" + path + "' is a directory");
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throw InputError(role + " image '" + path + "' cannot be opened for reading");
+}
+
+}  // namespace
+
+cv::Mat read_image(const std::string& path, const std::string& role) {
+  check_readable(path, role);
+  cv::Mat img;
+  try {
+    img = cv::imread(path, cv::IMREAD_ANYCOLOR);
+  } catch (const cv::Exception& e) {
+    throw InputError(role + " image '" + path + "' could not be decoded: " + e.what());
+  }
+  if (img.empty()) throw InputError(role + " image '" + path + "' is not a readable image (corrupt or unknown format)");
+  if (img.depth() != CV_8U) {
+    // 16-bit sources: keep the 8 MSBs, as the sensor path would.
+    cv::Mat eight;
+    img.convertTo(eight, CV_8U, img.depth() == CV_16U ? 1.0 / 256.0 : 1.0);
+    img = eight;
+  }
+  return img;
+}
+
+cv::Mat read_raw_image(const std::string& path, const std::string& role) {
+  check_readable(path, role);
+  cv::Mat img;
+  try {
+    img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw InputError(role + " '" + path + "' could not be decoded: " + e.what());
+  }
+  if (img.empty()) throw InputError(role + " '" + path + "' is not a readable image (corrupt or unknown format)");
+  if (img.channels() != 1) throw InputError(role + " '" + path + "' must be single-channel");
+  return img;
+}
+
+void check_writable(const std::string& path) {
+  const fs::path p(path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError("output directory '" + dir.string() + "' does not exist");
+  if (fs::is_directory(p, ec)) throw InputError("output '" + path + "' is a directory");
+  const fs::path probe = dir / (".stereovp-probe-" + std::to_string(::getpid()));
+  {
+    std::ofstream f(probe, std::ios::binary);
+    if (!f) throw InputError("output '" + path + "' is not writable");
+  }
+  fs::remove(probe, ec);
+}
+
+void write_image(const std::string& path, const cv::Mat& image) {
+  check_writable(path);
+  const fs::path p(path);
+  // Keep the extension so OpenCV picks the encoder; the dot-prefixed name marks it as partial.
+  const fs::path tmp = (p.has_parent_path() ? p.parent_path() : fs::path(".")) /
+                       ("." + p.stem().string() + ".partial" + p.extension().string());
+  bool ok = false;
+  try {
+    ok = cv::imwrite(tmp.string(), image);
+  } catch (const cv::Exception& e) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw InputError("cannot write '" + path + "': " + e.what());
+  }
+  std::error_code ec;
+  if (!ok) {
+    fs::remove(tmp, ec);
+    throw InputError("cannot write '" + path + "' (unsupported extension or unwritable)");
+  }
+  fs::rename(tmp, p, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError("cannot write '" + path + "': " + ec.message());
+  }
+}
+
+}  // namespace stereovp::golden

@@ -1,0 +1,23 @@
+#pragma once
+// Image files in and out through OpenCV, with the error handling the CLI promises: a missing,
+// unreadable or corrupt input is an InputError naming the file; outputs are written to a
+// temporary name and renamed, so a failed write leaves no partial file.
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace stereovp::golden {
+
+// 8-bit BGR/gray as OpenCV decodes it (IMREAD_COLOR for colour sources, unchanged for gray).
+cv::Mat read_image(const std::string& path, const std::string& role);
+
+// Single-channel image of any depth exactly as stored (ground truth, masks). PFM gives CV_32F.
+cv::Mat read_raw_image(const std::string& path, const std::string& role);
+
+void write_image(const std::string& path, const cv::Mat& image);
+
+// Checks up front that a file can be created at path (so no work is done before a
+// predictable failure); does not leave the file behind.
+void check_writable(const std::string& path);
+
+}  // namespace stereovp::golden

@@ -1,0 +1,2 @@
+#define SVP_ISA generic
+#include "sad_kernel.inc"

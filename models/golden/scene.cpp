@@ -1,0 +1,186 @@
+#include "scene.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "errors.h"
+#include "image_io.h"
+
+namespace stereovp::golden {
+
+namespace {
+
+// splitmix64: fixed, portable sequence for a given seed (no dependence on library RNGs).
+struct Rng {
+  uint64_t s;
+  uint64_t next() {
+    uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  int uniform(int lo, int hi) { return lo + int(next() % uint64_t(hi - lo + 1)); }  // inclusive
+};
+
+struct Layer {
+  int disparity;
+  bool disc;
+  int x0, y0, x1, y1;  // rectangle (inclusive-exclusive) or the disc's bounding box
+  int cx, cy, radius;
+  cv::Mat texture;  // CV_8UC3, (width + range) x height, indexed by surface x = left-image x
+  bool covers(int x, int y) const {  // in left-image coordinates
+    if (disc) {
+      const int dx = x - cx, dy = y - cy;
+      return dx * dx + dy * dy <= radius * radius;
+    }
+    return x >= x0 && x < x1 && y >= y0 && y < y1;
+  }
+};
+
+// Rich texture in the gray the matcher sees: fine per-pixel noise on a coarser blotch pattern
+// and a per-layer base colour, integer arithmetic only.
+cv::Mat make_texture(Rng& rng, int w, int h) {
+  const int cell = 8;
+  const int cw = w / cell + 2, ch = h / cell + 2;
+  std::vector<int> coarse(size_t(cw) * size_t(ch) * 3);
+  for (auto& c : coarse) c = rng.uniform(-60, 60);
+  const int base[3] = {rng.uniform(60, 190), rng.uniform(60, 190), rng.uniform(60, 190)};
+  cv::Mat t(h, w, CV_8UC3);
+  for (int y = 0; y < h; ++y) {
+    uint8_t* p = t.ptr<uint8_t>(y);
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        const int v = base[c] + coarse[(size_t(y / cell) * size_t(cw) + size_t(x / cell)) * 3 + size_t(c)] +
+                      rng.uniform(-45, 45);
+        p[x * 3 + c] = uint8_t(std::clamp(v, 0, 255));
+      }
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+Scene make_scene(const SceneParams& params) {
+  if (params.width < 16 || params.height < 16 || params.width > 8192 || params.height > 8192)
+    throw InputError("scene size " + std::to_string(params.width) + "x" + std::to_string(params.height) +
+                     " is outside 16x16 .. 8192x8192");
+  if (params.range < 2 || params.range > 128)
+    throw InputError("scene disparity range " + std::to_string(params.range) + " is outside 2..128");
+  const int W = params.width, H = params.height, D = params.range;
+  Rng rng{params.seed * 0x2545F4914F6CDD1Dull + 1};
+
+  std::vector<Layer> layers;
+  // Background plane first, the farthest surface.
+  Layer bg{};
+  bg.disparity = std::max(1, D / 8);
+  bg.x0 = 0, bg.y0 = 0, bg.x1 = W + D, bg.y1 = H;
+  layers.push_back(bg);
+
+  // Objects at distinct disparities above the background, sorted far to near.
+  const int n_objects = std::clamp(std::min(W, H) / 80 + 3, 3, 8);
+  std::vector<int> candidates;
+  for (int d = bg.disparity + 2; d <= D - 2; ++d) candidates.push_back(d);
+  for (size_t i = candidates.size(); i > 1; --i) std::swap(candidates[i - 1], candidates[rng.next() % i]);
+  const int n = std::min<int>(n_objects, int(candidates.size()));
+  std::vector<int> ds(candidates.begin(), candidates.begin() + n);
+  std::sort(ds.begin(), ds.end());
+  for (int i = 0; i < n; ++i) {
+    Layer o{};
+    o.disparity = ds[size_t(i)];
+    o.disc = (rng.next() & 1) != 0;
+    const int min_side = std::max(6, std::min(W, H) / 8), max_side = std::max(min_side + 1, std::min(W, H) / 3);
+    if (o.disc) {
+      o.radius = rng.uniform(min_side / 2, max_side / 2);
+      o.cx = rng.uniform(o.radius, W - 1 - o.radius);
+      o.cy = rng.uniform(o.radius, H - 1 - o.radius);
+    } else {
+      const int w = rng.uniform(min_side, max_side), h = rng.uniform(min_side, max_side);
+      o.x0 = rng.uniform(0, W - w), o.y0 = rng.uniform(0, H - h);
+      o.x1 = o.x0 + w, o.y1 = o.y0 + h;
+    }
+    layers.push_back(o);
+  }
+  for (auto& l : layers) l.texture = make_texture(rng, W + D, H);
+
+  // Visible layer of a left pixel, and of a right pixel (whose surface point is at x + d).
+  auto visible_left = [&](int x, int y) {
+    for (int k = int(layers.size()) - 1; k > 0; --k)
+      if (layers[size_t(k)].covers(x, y)) return k;
+    return 0;
+  };
+  auto visible_right = [&](int xr, int y) {
+    for (int k = int(layers.size()) - 1; k > 0; --k)
+      if (layers[size_t(k)].covers(xr + layers[size_t(k)].disparity, y)) return k;
+    return 0;
+  };
+
+  Scene s;
+  s.params = params;
+  s.objects = n;
+  s.gt_scale = std::max(1, 255 / (D - 1));
+  s.left.create(H, W, CV_8UC3);
+  s.right.create(H, W, CV_8UC3);
+  s.gt = cv::Mat::zeros(H, W, CV_8UC1);
+  s.nonocc = cv::Mat::zeros(H, W, CV_8UC1);
+  cv::Mat layer_map(H, W, CV_8UC1);
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const int k = visible_left(x, y);
+      const Layer& l = layers[size_t(k)];
+      const cv::Vec3b c = l.texture.at<cv::Vec3b>(y, x);
+      s.left.at<cv::Vec3b>(y, x) = c;
+      layer_map.at<uint8_t>(y, x) = uint8_t(k);
+      const int xr = x - l.disparity;
+      if (xr >= 0 && visible_right(xr, y) == k) {
+        s.gt.at<uint8_t>(y, x) = uint8_t(l.disparity * s.gt_scale);
+        s.nonocc.at<uint8_t>(y, x) = 255;
+        s.max_disparity = std::max(s.max_disparity, l.disparity);
+      }
+      const int kr = visible_right(x, y);
+      const Layer& lr = layers[size_t(kr)];
+      s.right.at<cv::Vec3b>(y, x) = lr.texture.at<cv::Vec3b>(y, x + lr.disparity);
+    }
+  }
+  // Discontinuity band: within 4 px (Chebyshev) of a change of visible surface.
+  cv::Mat edge = cv::Mat::zeros(H, W, CV_8UC1);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const uint8_t k = layer_map.at<uint8_t>(y, x);
+      if ((x + 1 < W && layer_map.at<uint8_t>(y, x + 1) != k) || (y + 1 < H && layer_map.at<uint8_t>(y + 1, x) != k))
+        edge.at<uint8_t>(y, x) = 1;
+    }
+  s.disc = cv::Mat::zeros(H, W, CV_8UC1);
+  const int band = 4;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (!edge.at<uint8_t>(y, x)) continue;
+      for (int v = std::max(0, y - band); v <= std::min(H - 1, y + band + 1); ++v)
+        for (int u = std::max(0, x - band); u <= std::min(W - 1, x + band + 1); ++u)
+          if (s.nonocc.at<uint8_t>(v, u)) s.disc.at<uint8_t>(v, u) = 255;
+    }
+  return s;
+}
+
+void write_scene(const Scene& scene, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) throw InputError("cannot create output directory '" + dir + "'");
+  const fs::path d(dir);
+  write_image((d / "left.png").string(), scene.left);
+  write_image((d / "right.png").string(), scene.right);
+  write_image((d / "gt.png").string(), scene.gt);
+  write_image((d / "nonocc.png").string(), scene.nonocc);
+  write_image((d / "disc.png").string(), scene.disc);
+  std::ofstream meta(d / "meta.txt");
+  meta << "width=" << scene.params.width << "\nheight=" << scene.params.height << "\ngt_scale=" << scene.gt_scale
+       << "\ngt_max_disparity=" << scene.max_disparity << "\nrecommended_disparity_range=" << scene.params.range
+       << "\nmasks=generated (nonocc, disc)\nseed=" << scene.params.seed << "\nobjects=" << scene.objects
+       << "\nsource=stereovp built-in synthetic scene\n";
+  if (!meta) throw InputError("cannot write '" + (d / "meta.txt").string() + "'");
+}
+
+}  // namespace stereovp::golden

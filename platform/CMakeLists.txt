@@ -1,0 +1,8 @@
+# The board top, its configuration and the stereovp CLI.
+add_executable(stereovp
+  main.cpp
+  cmd_scene.cpp
+  cmd_match.cpp
+)
+target_link_libraries(stereovp PRIVATE stereovp_golden CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(stereovp PRIVATE ${STEREOVP_WARNINGS})

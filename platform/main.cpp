@@ -1,0 +1,48 @@
+// stereovp: the command-line front end of the virtual platform.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "golden/errors.h"
+
+namespace stereovp::cli {
+int& command_status() {
+  static int status = 0;
+  return status;
+}
+}  // namespace stereovp::cli
+
+namespace {
+// Documented exit statuses (README.md): 0 clean, 2 bad input, 3 internal error.
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 3;
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"stereovp - SystemC/TLM-2.0 virtual platform of an FPGA stereo depth-map system"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "stereovp 0.1.0");
+  stereovp::cli::add_scene_command(app);
+  stereovp::cli::add_match_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "stereovp: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const stereovp::InputError& e) {
+    std::fprintf(stderr, "stereovp: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stereovp: internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+  return stereovp::cli::command_status();
+}

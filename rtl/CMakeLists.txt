@@ -1,0 +1,1 @@
+# Synthesizable Verilog, Verilated for the platform and the co-verification tests.
