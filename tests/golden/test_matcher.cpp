@@ -1,0 +1,134 @@
+// The golden matcher against the literal spec (naive_matcher.h): random images over the whole
+// parameter space, tiny and odd sizes, the streaming interface, and the shared Middlebury pairs.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "golden/errors.h"
+#include "golden/matcher.h"
+#include "naive_matcher.h"
+#include "test_images.h"
+
+using namespace stereovp;
+using stereovp::testing::GrayPair;
+
+namespace {
+
+void expect_same(const std::vector<uint8_t>& want, const std::vector<uint8_t>& got, int W, const std::string& what) {
+  ASSERT_EQ(want.size(), got.size()) << what;
+  size_t mismatches = 0, first = 0;
+  for (size_t i = 0; i < want.size(); ++i)
+    if (want[i] != got[i] && mismatches++ == 0) first = i;
+  EXPECT_EQ(mismatches, 0u) << what << ": first mismatch at (" << first % size_t(W) << "," << first / size_t(W)
+                            << ") want " << int(want[first]) << " got " << int(got[first]);
+}
+
+struct SweepCase {
+  int window, range, threshold;
+};
+
+class MatcherSweep : public ::testing::TestWithParam<SweepCase> {};
+
+TEST_P(MatcherSweep, AgreesWithNaiveOnRandomImages) {
+  const SweepCase c = GetParam();
+  std::mt19937 rng(uint32_t(c.window * 1000003 + c.range * 101 + c.threshold));
+  // Sizes: exactly the window, odd, not multiples of 4 or 16, narrower and wider than D.
+  const std::vector<std::pair<int, int>> sizes{{c.window, c.window},         {c.window + 1, c.window + 2},
+                                               {37, std::max(c.window, 5)},  {61, 23},
+                                               {c.range + c.window + 3, 11}, {133, 17}};
+  for (const auto& [W, H] : sizes) {
+    if (W < c.window || H < c.window) continue;
+    for (bool smooth : {false, true}) {
+      const GrayPair p = stereovp::testing::random_pair(rng, W, H, c.range, smooth);
+      const auto want = stereovp::testing::naive_match(p.left, p.right, W, H, c.window, c.range, c.threshold);
+      const auto got = golden::match(p.left, p.right, W, H, golden::MatchParams{c.window, c.range, c.threshold});
+      expect_same(want, got, W,
+                  "w=" + std::to_string(c.window) + " D=" + std::to_string(c.range) + " T=" +
+                      std::to_string(c.threshold) + " " + std::to_string(W) + "x" + std::to_string(H) +
+                      (smooth ? " smooth" : " noisy"));
+    }
+  }
+}
+
+std::vector<SweepCase> sweep_cases() {
+  std::vector<SweepCase> v;
+  for (int w : {1, 3, 5, 7})
+    for (int d : {1, 16, 32, 64, 128})
+      for (int t : {0, 10, 255}) v.push_back({w, d, t});
+  // Windows without a specialisation (running sums) and beyond 16-bit sums (32-bit lanes).
+  for (int w : {9, 15, 17, 21}) v.push_back({w, 32, 10});
+  return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllParameters, MatcherSweep, ::testing::ValuesIn(sweep_cases()),
+                         [](const ::testing::TestParamInfo<SweepCase>& i) {
+                           return "w" + std::to_string(i.param.window) + "_D" + std::to_string(i.param.range) +
+                                  "_T" + std::to_string(i.param.threshold);
+                         });
+
+TEST(Matcher, StreamingMatchesWholeFrameAndResets) {
+  std::mt19937 rng(7);
+  const int W = 70, H = 30;
+  const golden::MatchParams params{5, 32, 10};
+  golden::SadMatcher m(W, params);
+  for (int frame = 0; frame < 2; ++frame) {
+    const GrayPair p = stereovp::testing::random_pair(rng, W, H, 20, frame == 1);
+    const auto want = golden::match(p.left, p.right, W, H, params);
+    std::vector<uint8_t> got(size_t(W) * size_t(H), 0);
+    m.reset();
+    int produced = 0;
+    for (int y = 0; y < H; ++y) {
+      std::vector<uint8_t> row(size_t(W), 0xAA);
+      const bool out = m.push(&p.left[size_t(y * W)], &p.right[size_t(y * W)], row.data());
+      EXPECT_EQ(out, y >= 4) << "row " << y;
+      if (out) {
+        std::copy(row.begin(), row.end(), got.begin() + (y - 2) * W);
+        ++produced;
+      }
+    }
+    EXPECT_EQ(produced, H - 4);
+    expect_same(want, got, W, "streaming frame " + std::to_string(frame));
+  }
+}
+
+TEST(Matcher, RejectsBadParametersAndSizes) {
+  std::vector<uint8_t> img(25, 0);
+  EXPECT_THROW(golden::match(img, img, 5, 5, {4, 32, 10}), InputError);
+  EXPECT_THROW(golden::match(img, img, 5, 5, {3, 0, 10}), InputError);
+  EXPECT_THROW(golden::match(img, img, 5, 5, {3, 129, 10}), InputError);
+  EXPECT_THROW(golden::match(img, img, 5, 5, {3, 32, 256}), InputError);
+  EXPECT_THROW(golden::match(img, img, 5, 5, {3, 32, -1}), InputError);
+  EXPECT_THROW(golden::match(img, img, 5, 5, {7, 32, 10}), InputError);  // smaller than the window
+  EXPECT_THROW(golden::match(img, img, 4, 5, {3, 32, 10}), InputError);  // buffer size mismatch
+  EXPECT_THROW(golden::arch_spec(0), InputError);
+  EXPECT_THROW(golden::arch_spec(6), InputError);
+}
+
+TEST(Matcher, ArchitectureTable) {
+  EXPECT_EQ(golden::arch_spec(1).window, 3);
+  EXPECT_EQ(golden::arch_spec(1).range, 32);
+  EXPECT_EQ(golden::arch_spec(1).primary_line_buffer, golden::LineBuffer::Registers);
+  EXPECT_EQ(golden::arch_spec(2).primary_line_buffer, golden::LineBuffer::Memory);
+  EXPECT_EQ(golden::arch_spec(3).range, 64);
+  EXPECT_FALSE(golden::arch_spec(3).data_reuse);
+  EXPECT_TRUE(golden::arch_spec(4).data_reuse);
+  EXPECT_EQ(golden::arch_spec(5).window, 5);
+  EXPECT_EQ(golden::arch_spec(5).range, 64);
+}
+
+class MatcherMiddlebury : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MatcherMiddlebury, AgreesWithNaive) {
+  const GrayPair p = stereovp::testing::middlebury_pair(GetParam());
+  for (int arch : {1, 3, 5}) {
+    const golden::MatchParams params = golden::params_for_arch(arch);
+    const auto want =
+        stereovp::testing::naive_match(p.left, p.right, p.width, p.height, params.window, params.range, params.threshold);
+    const auto got = golden::match(p.left, p.right, p.width, p.height, params);
+    expect_same(want, got, p.width, GetParam() + " arch " + std::to_string(arch));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, MatcherMiddlebury, ::testing::ValuesIn(stereovp::testing::middlebury_sets()));
+
+}  // namespace
