@@ -107,8 +107,8 @@ void add_match_command(CLI::App& app) {
                          std::to_string(left.rows));
       masks = o->mask_dir.empty() ? golden::default_masks(*gt) : golden::load_masks(o->mask_dir, left.size());
     }
-    golden::check_writable(o->out);
-    if (!o->display.empty()) golden::check_writable(o->display);
+    golden::check_image_writable(o->out);
+    if (!o->display.empty()) golden::check_image_writable(o->display);
 
     cv::Mat disparity(left.size(), CV_8UC1);
     const auto t0 = std::chrono::steady_clock::now();

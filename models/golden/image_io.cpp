@@ -32,7 +32,7 @@ cv::Mat read_image(const std::string& path, const std::string& role) {
   try {
     img = cv::imread(path, cv::IMREAD_ANYCOLOR);
   } catch (const cv::Exception& e) {
-    throw InputError(role + " image '" + path + "' could not be decoded: " + e.what());
+    throw InputError(role + " image '" + path + "' could not be decoded: " + e.err);
   }
   if (img.empty()) throw InputError(role + " image '" + path + "' is not a readable image (corrupt or unknown format)");
   if (img.depth() != CV_8U) {
@@ -50,7 +50,7 @@ cv::Mat read_raw_image(const std::string& path, const std::string& role) {
   try {
     img = cv::imread(path, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
-    throw InputError(role + " '" + path + "' could not be decoded: " + e.what());
+    throw InputError(role + " '" + path + "' could not be decoded: " + e.err);
   }
   if (img.empty()) throw InputError(role + " '" + path + "' is not a readable image (corrupt or unknown format)");
   if (img.channels() != 1) throw InputError(role + " '" + path + "' must be single-channel");
@@ -71,8 +71,15 @@ void check_writable(const std::string& path) {
   fs::remove(probe, ec);
 }
 
-void write_image(const std::string& path, const cv::Mat& image) {
+void check_image_writable(const std::string& path) {
   check_writable(path);
+  if (!cv::haveImageWriter(path))
+    throw InputError("cannot write '" + path + "': no image encoder for extension '" +
+                     fs::path(path).extension().string() + "'");
+}
+
+void write_image(const std::string& path, const cv::Mat& image) {
+  check_image_writable(path);
   const fs::path p(path);
   // Keep the extension so OpenCV picks the encoder; the dot-prefixed name marks it as partial.
   const fs::path tmp = (p.has_parent_path() ? p.parent_path() : fs::path(".")) /
@@ -83,7 +90,7 @@ void write_image(const std::string& path, const cv::Mat& image) {
   } catch (const cv::Exception& e) {
     std::error_code ec;
     fs::remove(tmp, ec);
-    throw InputError("cannot write '" + path + "': " + e.what());
+    throw InputError("cannot write '" + path + "': " + e.err);
   }
   std::error_code ec;
   if (!ok) {

@@ -20,4 +20,7 @@ void write_image(const std::string& path, const cv::Mat& image);
 // predictable failure); does not leave the file behind.
 void check_writable(const std::string& path);
 
+// check_writable, and OpenCV has an encoder for the file's extension.
+void check_image_writable(const std::string& path);
+
 }  // namespace stereovp::golden

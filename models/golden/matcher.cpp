@@ -1,5 +1,6 @@
 #include "matcher.h"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -21,7 +22,17 @@ Isa detect_isa() {
   return Isa::Generic;
 }
 
-const Isa kIsa = detect_isa();
+const Isa kBestIsa = detect_isa();
+Isa kIsa = kBestIsa;  // chosen kernel; select_kernel() overrides it for tests and benchmarks
+
+const char* isa_name(Isa i) {
+  switch (i) {
+    case Isa::Avx512: return "avx512";
+    case Isa::Avx2: return "avx2";
+    case Isa::Generic: break;
+  }
+  return "generic";
+}
 
 // A 16-bit window sum holds w*w*255 for w <= 15; wider windows need 32-bit lanes.
 constexpr int kMaxWindow16 = 15;
@@ -134,13 +145,25 @@ bool SadMatcher::push(const uint8_t* left_row, const uint8_t* right_row, uint8_t
   return true;
 }
 
-const char* SadMatcher::kernel_name() {
-  switch (kIsa) {
-    case Isa::Avx512: return "avx512";
-    case Isa::Avx2: return "avx2";
-    case Isa::Generic: break;
+const char* SadMatcher::kernel_name() { return isa_name(kIsa); }
+
+std::vector<std::string> SadMatcher::available_kernels() {
+  std::vector<std::string> v{"generic"};
+  if (kBestIsa == Isa::Avx2 || kBestIsa == Isa::Avx512) v.push_back("avx2");
+  if (kBestIsa == Isa::Avx512) v.push_back("avx512");
+  return v;
+}
+
+void SadMatcher::select_kernel(const std::string& name) {
+  for (Isa i : {Isa::Generic, Isa::Avx2, Isa::Avx512}) {
+    if (name != isa_name(i)) continue;
+    const auto avail = available_kernels();
+    if (std::find(avail.begin(), avail.end(), name) == avail.end())
+      throw InputError("kernel '" + name + "' is not supported by this CPU");
+    kIsa = i;
+    return;
   }
-  return "generic";
+  throw InputError("unknown kernel '" + name + "' (expected generic, avx2 or avx512)");
 }
 
 void match(const uint8_t* left, const uint8_t* right, int width, int height, std::ptrdiff_t stride,

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "arch.h"
@@ -36,6 +37,10 @@ class SadMatcher {
 
   // Name of the instruction-set variant chosen at run time ("avx512", "avx2" or "generic").
   static const char* kernel_name();
+  // The variants this CPU can run, and a way to force one (tests check that all agree; the
+  // benchmark compares them). Not thread-safe: call before matching starts.
+  static std::vector<std::string> available_kernels();
+  static void select_kernel(const std::string& name);
 
  private:
   struct Kernel;

@@ -95,12 +95,13 @@ void select_row_t(const KernelGeometry& g, const Acc* col_sad, const Acc* col_si
     sums(cm, x0, x_end, tm);
     const Acc dd = Acc(d);
     for (int x = x0; x < x_end; ++x) {
-      const Acc s = ts[x], m = tm[x];
+      const Acc s = ts[x], m = tm[x], b = bs[x], bsim = bm[x];
       // Smallest SAD; among equal SAD the largest SIM; among those the smallest d (d ascends).
-      const bool better = (s < bs[x]) | ((s == bs[x]) & (m > bm[x]));
-      bs[x] = better ? s : bs[x];
-      bm[x] = better ? m : bm[x];
-      bd[x] = better ? dd : bd[x];
+      // Branch-free select through an all-ones mask, so that every ISA vectorizes it.
+      const Acc mk = Acc(Acc(0) - Acc((s < b) | ((s == b) & (m > bsim))));
+      bs[x] = Acc((s & mk) | (b & Acc(~mk)));
+      bm[x] = Acc((m & mk) | (bsim & Acc(~mk)));
+      bd[x] = Acc((dd & mk) | (bd[x] & Acc(~mk)));
     }
   }
   for (int x = 0; x < r; ++x) out[x] = 0;

@@ -41,11 +41,15 @@ TEST_P(MatcherSweep, AgreesWithNaiveOnRandomImages) {
     for (bool smooth : {false, true}) {
       const GrayPair p = stereovp::testing::random_pair(rng, W, H, c.range, smooth);
       const auto want = stereovp::testing::naive_match(p.left, p.right, W, H, c.window, c.range, c.threshold);
-      const auto got = golden::match(p.left, p.right, W, H, golden::MatchParams{c.window, c.range, c.threshold});
-      expect_same(want, got, W,
-                  "w=" + std::to_string(c.window) + " D=" + std::to_string(c.range) + " T=" +
-                      std::to_string(c.threshold) + " " + std::to_string(W) + "x" + std::to_string(H) +
-                      (smooth ? " smooth" : " noisy"));
+      for (const auto& kernel : golden::SadMatcher::available_kernels()) {
+        golden::SadMatcher::select_kernel(kernel);
+        const auto got = golden::match(p.left, p.right, W, H, golden::MatchParams{c.window, c.range, c.threshold});
+        expect_same(want, got, W,
+                    kernel + " w=" + std::to_string(c.window) + " D=" + std::to_string(c.range) + " T=" +
+                        std::to_string(c.threshold) + " " + std::to_string(W) + "x" + std::to_string(H) +
+                        (smooth ? " smooth" : " noisy"));
+      }
+      golden::SadMatcher::select_kernel(golden::SadMatcher::available_kernels().back());
     }
   }
 }
@@ -102,6 +106,7 @@ TEST(Matcher, RejectsBadParametersAndSizes) {
   EXPECT_THROW(golden::match(img, img, 4, 5, {3, 32, 10}), InputError);  // buffer size mismatch
   EXPECT_THROW(golden::arch_spec(0), InputError);
   EXPECT_THROW(golden::arch_spec(6), InputError);
+  EXPECT_THROW(golden::SadMatcher::select_kernel("sse9"), InputError);
 }
 
 TEST(Matcher, ArchitectureTable) {

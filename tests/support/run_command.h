@@ -1,0 +1,37 @@
+#pragma once
+// Runs a command line through /bin/sh and captures its exit status, stdout and stderr.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace stereovp::testing {
+
+struct CommandResult {
+  int status = -1;
+  std::string out, err;
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+inline CommandResult run_command(const std::string& cmd, const std::filesystem::path& scratch) {
+  const auto out = scratch / "cmd.stdout", err = scratch / "cmd.stderr";
+  const std::string full = cmd + " >" + out.string() + " 2>" + err.string();
+  const int raw = std::system(full.c_str());
+  CommandResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+}  // namespace stereovp::testing
