@@ -1,6 +1,8 @@
 // stereovp match: one stereo pair through the disparity core, outside the platform.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -50,6 +52,25 @@ cv::Mat display_image(const cv::Mat& disparity, int range) {
   return view;
 }
 
+// gt_scale from the meta.txt beside a ground truth (Middlebury sets here and `stereovp scene`
+// write one); nothing when there is no such file or the file has no numeric gt_scale line.
+std::optional<double> scale_from_meta(const std::string& gt_path) {
+  const std::filesystem::path meta = std::filesystem::path(gt_path).parent_path() / "meta.txt";
+  std::ifstream f(meta);
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.rfind("gt_scale=", 0) != 0) continue;
+    try {
+      size_t used = 0;
+      const double v = std::stod(line.substr(9), &used);
+      if (used == line.size() - 9) return v;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;  // e.g. "float (gt.pfm ...)"
+  }
+  return std::nullopt;
+}
+
 void print_evaluation(const golden::Evaluation& e, bool json) {
   if (json) {
     nlohmann::json j;
@@ -78,7 +99,7 @@ void add_match_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Raw disparity PNG (value = d)")->required();
   cmd->add_option("--display", o->display, "Display PNG, d scaled to 0..255");
   cmd->add_option("--gt", o->gt, "Ground truth (PNG: d * scale; PFM: pixels) to evaluate against");
-  cmd->add_option("--gt-scale", o->gt_scale, "Ground-truth scale s of a PNG ground truth");
+  cmd->add_option("--gt-scale", o->gt_scale, "Ground-truth scale s of a PNG ground truth (default: gt_scale in meta.txt beside it)");
   cmd->add_option("--mask-dir", o->mask_dir, "Directory with nonocc.png / all.png / disc.png");
   cmd->add_option("--bad-threshold", o->bad_threshold, "Bad-pixel threshold t in pixels")->capture_default_str();
   cmd->add_flag("--json", o->json, "Print the evaluation as JSON");
@@ -100,7 +121,8 @@ void add_match_command(CLI::App& app) {
     std::optional<golden::GroundTruth> gt;
     std::optional<golden::Masks> masks;
     if (!o->gt.empty()) {
-      gt = golden::load_ground_truth(o->gt, o->gt_scale);
+      const bool is_pfm = std::filesystem::path(o->gt).extension() == ".pfm";
+      gt = golden::load_ground_truth(o->gt, o->gt_scale || is_pfm ? o->gt_scale : scale_from_meta(o->gt));
       if (gt->values.size() != left.size())
         throw InputError("ground truth '" + o->gt + "' is " + std::to_string(gt->values.cols) + "x" +
                          std::to_string(gt->values.rows) + ", the images " + std::to_string(left.cols) + "x" +

@@ -77,6 +77,13 @@ TEST_F(Cli, MatchJsonAndWindowRange) {
   EXPECT_NE(r.out.find("\"all\""), std::string::npos) << r.out;  // default region without masks
 }
 
+TEST_F(Cli, GroundTruthScaleFromMetaTxt) {
+  const auto r = run("match " + pair() + " --arch 5 --out " + (dir_ / "d.png").string() + " --gt " +
+                     (tsukuba_ / "gt.png").string() + " --mask-dir " + tsukuba_.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("nonocc 15.64 %"), std::string::npos) << r.out;
+}
+
 TEST_F(Cli, SceneWritesPairGroundTruthAndMeta) {
   const auto r = run("scene --out " + (dir_ / "s").string() + " --width 160 --height 120 --range 32 --seed 5");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -113,7 +120,8 @@ TEST_F(Cli, BadInputs) {
   expect_bad_input("match " + pair() + " --arch 1 --out " + dir_.string(), "is a directory", out);
   expect_bad_input("match " + pair() + " --arch 1 --out " + (dir_ / "d.unknownext").string(), "cannot write",
                    dir_ / "d.unknownext");
-  expect_bad_input("match " + pair() + " --arch 1" + o + " --gt " + (tsukuba_ / "gt.png").string(), "--gt-scale", out);
+  cv::imwrite((dir_ / "gt.png").string(), cv::Mat(288, 384, CV_8UC1, cv::Scalar(16)));  // no meta.txt beside it
+  expect_bad_input("match " + pair() + " --arch 1" + o + " --gt " + (dir_ / "gt.png").string(), "--gt-scale", out);
   expect_bad_input("match " + pair() + " --arch 1 --arch-typo 3" + o, "arch-typo", out);
   expect_bad_input("match " + pair() + " --arch x" + o, "--arch", out);
   expect_bad_input("scene --out /proc/none/scene", "cannot create", "/proc/none/scene");
