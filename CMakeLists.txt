@@ -46,6 +46,10 @@ set(STEREOVP_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
 # the board top and CLI, then tests and benchmarks.
 add_subdirectory(models/golden)
 add_subdirectory(rtl)
+add_subdirectory(models/fifo)
+add_subdirectory(models/sram)
+add_subdirectory(models/memctrl)
+add_subdirectory(models/traffic)
 add_subdirectory(platform)
 add_subdirectory(tests)
 add_subdirectory(bench)

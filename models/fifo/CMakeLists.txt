@@ -1,0 +1,5 @@
+# Async FIFO: transaction-level model (closed-form Cummings flags), register-level reference,
+# the schedule seam between producer/consumer models and the memory controller.
+add_library(stereovp_fifo STATIC async_fifo.cpp)
+target_include_directories(stereovp_fifo PUBLIC ${PROJECT_SOURCE_DIR}/models)
+target_compile_options(stereovp_fifo PRIVATE ${STEREOVP_WARNINGS})

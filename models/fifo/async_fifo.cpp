@@ -1,0 +1,201 @@
+#include "fifo/async_fifo.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "golden/errors.h"
+
+namespace stereovp::mem {
+
+namespace {
+constexpr ps_t kHistoryPs = 100'000'000'000ULL;  // 100 ms of accepted-access history is kept
+constexpr std::size_t kGcThreshold = 1u << 16;
+}  // namespace
+
+std::uint64_t AsyncFifo::Log::count_lt(ps_t x) const {
+  if (x < floor) throw std::logic_error("AsyncFifo: query older than the retained history");
+  return base + static_cast<std::uint64_t>(std::lower_bound(t.begin(), t.end(), x) - t.begin());
+}
+
+void AsyncFifo::Log::gc(ps_t keep_from) {
+  while (t.size() > kGcThreshold / 2 && t.front() < keep_from) {
+    t.pop_front();
+    ++base;
+  }
+  floor = std::max(floor, t.empty() ? keep_from : std::min(keep_from, t.front()));
+}
+
+AsyncFifo::AsyncFifo(const Config& cfg) : cfg_(cfg) {
+  if (cfg.depth < 2 || (cfg.depth & (cfg.depth - 1)) != 0)
+    throw InputError("fifo " + cfg.name + ": depth " + std::to_string(cfg.depth) +
+                     " must be a power of two >= 2 (Gray-pointer FIFO)");
+  if (cfg.width < 1 || cfg.width > 32)
+    throw InputError("fifo " + cfg.name + ": width " + std::to_string(cfg.width) + " must be 1..32");
+  if (cfg.wclk.hz == 0 || cfg.rclk.hz == 0)
+    throw InputError("fifo " + cfg.name + ": clock frequency must be > 0");
+  mask_ = cfg.width == 32 ? 0xffffffffu : ((1u << cfg.width) - 1u);
+  mem_.assign(cfg.depth, 0);
+}
+
+void AsyncFifo::attach(Side s, SideSchedule* sched) {
+  if (last_direct_edge_[s] >= 0) throw std::logic_error("AsyncFifo: side already driven directly");
+  if (ext_[1 - s].sched && sched) throw std::logic_error("AsyncFifo: only one side may be attached");
+  ext_[s] = Ext{};
+  ext_[s].sched = sched;
+}
+
+std::uint64_t AsyncFifo::own_count(Side s, std::int64_t k) const {
+  return log_[s].count_le(clock(s).edge(static_cast<std::uint64_t>(k)));
+}
+
+std::uint64_t AsyncFifo::other_sync_count(Side s, std::int64_t k, int lag) const {
+  if (k < lag) return 0;  // synchronizer flops still hold their reset value
+  return log_[1 - s].count_lt(clock(s).edge(static_cast<std::uint64_t>(k - lag)));
+}
+
+bool AsyncFifo::flag_after(Side s, std::int64_t k) {
+  if (k < 0) return s == kRead;  // reset: empty, not full
+  const Side o = static_cast<Side>(1 - s);
+  if (ext_[o].sched && k >= 2) advance_attached_to(clock(s).edge(static_cast<std::uint64_t>(k - 2)));
+  const std::uint64_t own = own_count(s, k), other = other_sync_count(s, k, 2);
+  return s == kWrite ? own - other == cfg_.depth : own == other;
+}
+
+unsigned AsyncFifo::level_after(Side s, std::int64_t k) {
+  if (k < 0) return 0;
+  const Side o = static_cast<Side>(1 - s);
+  if (ext_[o].sched && k >= 1) advance_attached_to(clock(s).edge(static_cast<std::uint64_t>(k - 1)));
+  const std::uint64_t own = own_count(s, k), other = other_sync_count(s, k, 1);
+  return static_cast<unsigned>(s == kWrite ? own - other : other - own);
+}
+
+bool AsyncFifo::wfull_after(std::int64_t k) { return flag_after(kWrite, k); }
+bool AsyncFifo::rempty_after(std::int64_t i) { return flag_after(kRead, i); }
+unsigned AsyncFifo::wlevel_after(std::int64_t k) { return level_after(kWrite, k); }
+unsigned AsyncFifo::rlevel_after(std::int64_t i) { return level_after(kRead, i); }
+
+void AsyncFifo::accept(Side s, std::uint64_t k, std::uint32_t in, std::uint32_t* out) {
+  const ps_t t = clock(s).edge(k);
+  if (s == kWrite) {
+    mem_[w_total() % cfg_.depth] = in & mask_;
+    log_[kWrite].t.push_back(t);
+    ++stats_.writes;
+    stats_.high_water = std::max(stats_.high_water, level_after(kWrite, static_cast<std::int64_t>(k)));
+  } else {
+    if (out) *out = mem_[r_total() % cfg_.depth];
+    log_[kRead].t.push_back(t);
+    ++stats_.reads;
+  }
+  maybe_gc();
+}
+
+void AsyncFifo::maybe_gc() {
+  for (auto& l : log_) {
+    if (l.t.size() <= kGcThreshold) continue;
+    const ps_t newest = std::max(log_[0].t.empty() ? 0 : log_[0].t.back(),
+                                 log_[1].t.empty() ? 0 : log_[1].t.back());
+    if (newest > kHistoryPs) l.gc(newest - kHistoryPs);
+  }
+}
+
+bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
+  Ext& x = ext_[s];
+  if (!x.sched || x.ended) return false;
+  const Clock& c = clock(s);
+  if (!x.have_next) {
+    const std::uint64_t e = x.sched->next_request(x.min_edge);
+    if (e == kNever) {
+      x.ended = true;
+      return false;
+    }
+    if (e == kNotYetKnown) {
+      const std::uint64_t h = x.sched->horizon();
+      if (h == kNever || c.edge(h + 1) < t_limit)
+        throw std::logic_error("fifo " + cfg_.name +
+                               ": producer/consumer schedule not declared ahead of the controller");
+      return false;
+    }
+    if (e < x.min_edge) throw std::logic_error("fifo " + cfg_.name + ": schedule went backwards");
+    x.next = e;
+    x.have_next = true;
+  }
+  const ps_t te = c.edge(x.next);
+  if (te >= t_limit) return false;
+  const bool blocked = flag_after(s, static_cast<std::int64_t>(x.next) - 1);
+  if (!blocked) {
+    std::uint32_t word = 0;
+    const std::uint32_t in = s == kWrite ? x.sched->data(x.seq) : 0;
+    accept(s, x.next, in, &word);
+    x.sched->outcome(x.seq, x.next, true, s == kWrite ? (in & mask_) : word);
+    ++x.seq;
+    x.min_edge = x.next + 1;
+    x.have_next = false;
+  } else if (x.sched->hold()) {
+    ++(s == kWrite ? stats_.write_stalls : stats_.read_stalls);
+    ++x.next;  // the request stays asserted on the next edge
+  } else {
+    (s == kWrite ? stats_.overflow : stats_.underflow).add(te);
+    x.sched->outcome(x.seq, x.next, false, 0);
+    ++x.seq;
+    x.min_edge = x.next + 1;
+    x.have_next = false;
+  }
+  return true;
+}
+
+void AsyncFifo::advance_attached_to(ps_t t) {
+  for (int s = 0; s < 2; ++s)
+    if (ext_[s].sched)
+      while (step_attached(static_cast<Side>(s), t)) {
+      }
+}
+
+ps_t AsyncFifo::attached_accept_time(std::uint64_t n, ps_t t_limit) {
+  int s = ext_[kWrite].sched ? kWrite : (ext_[kRead].sched ? kRead : -1);
+  if (s < 0) return kNever;
+  Log& l = log_[s];
+  while (l.total() < n)
+    if (!step_attached(static_cast<Side>(s), t_limit)) return kNever;
+  if (n == 0 || n <= l.base) return 0;
+  return l.t[n - 1 - l.base];
+}
+
+bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
+  if (ext_[kWrite].sched) throw std::logic_error("AsyncFifo: write side is attached to a schedule");
+  if (static_cast<std::int64_t>(k) <= last_direct_edge_[kWrite])
+    throw std::logic_error("AsyncFifo: write edges must increase");
+  const ps_t t = cfg_.wclk.edge(k);
+  // Causality: an attached reader already evaluated at edge j saw W(< tr(j-3)); a new write
+  // before that instant would have changed its outcome.
+  const Ext& r = ext_[kRead];
+  if (r.sched && r.min_edge >= 4 && t < cfg_.rclk.edge(r.min_edge - 1 - 3))
+    throw std::logic_error("fifo " + cfg_.name + ": write behind the evaluated reader (causality)");
+  last_direct_edge_[kWrite] = static_cast<std::int64_t>(k);
+  last_direct_ps_[kWrite] = t;
+  if (flag_after(kWrite, static_cast<std::int64_t>(k) - 1)) {
+    stats_.overflow.add(t);
+    return false;
+  }
+  accept(kWrite, k, data, nullptr);
+  return true;
+}
+
+bool AsyncFifo::read_edge(std::uint64_t i, std::uint32_t* data) {
+  if (ext_[kRead].sched) throw std::logic_error("AsyncFifo: read side is attached to a schedule");
+  if (static_cast<std::int64_t>(i) <= last_direct_edge_[kRead])
+    throw std::logic_error("AsyncFifo: read edges must increase");
+  const ps_t t = cfg_.rclk.edge(i);
+  const Ext& w = ext_[kWrite];
+  if (w.sched && w.min_edge >= 4 && t < cfg_.wclk.edge(w.min_edge - 1 - 3))
+    throw std::logic_error("fifo " + cfg_.name + ": read behind the evaluated writer (causality)");
+  last_direct_edge_[kRead] = static_cast<std::int64_t>(i);
+  last_direct_ps_[kRead] = t;
+  if (flag_after(kRead, static_cast<std::int64_t>(i) - 1)) {
+    stats_.underflow.add(t);
+    return false;
+  }
+  accept(kRead, i, 0, data);
+  return true;
+}
+
+}  // namespace stereovp::mem

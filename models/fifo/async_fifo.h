@@ -1,0 +1,132 @@
+#pragma once
+// Transaction-level model of a Cummings-style asynchronous FIFO (SNUG 2002; thesis §3.1.2): Gray
+// pointers, two-flop synchronizers, registered full/empty computed from the *next* pointer, FWFT
+// read side. The model keeps no per-edge state: it logs the times of accepted writes and reads
+// and derives every flag in closed form (docs/timing-model.md, "FIFO"):
+//
+//   wfull  after write edge k : W(<= tw(k)) - R(< tw(k-2)) == depth
+//   rempty after read  edge i : R(<= tr(i)) == W(< tr(i-2))
+//   a write at edge k is accepted iff winc and not wfull after k-1 (a read: rinc, not rempty)
+//
+// where W(< t) counts accepted writes before t (R likewise), and a pointer change at the very
+// instant of an edge of the other clock is not yet seen by that edge (non-blocking semantics).
+// The RTL twin rtl/fifo/async_fifo.v is checked against this edge for edge (tests/fifo).
+//
+// One side may be attached to a SideSchedule (the producer or consumer model) and is then
+// evaluated lazily; the other side (the memory controller) calls write_edge()/read_edge() with
+// increasing edge indices, only on edges where it asserts inc. Queries advance the attached side
+// as far as causality allows: everything before tw(k-2) / tr(i-2) is final when edge k / i is.
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "fifo/clock.h"
+#include "fifo/schedule.h"
+
+namespace stereovp::mem {
+
+struct LossCounter {
+  std::uint64_t count = 0;
+  ps_t first_ps = 0, last_ps = 0;
+  void add(ps_t t) {
+    if (count++ == 0) first_ps = t;
+    last_ps = t;
+  }
+};
+
+struct FifoStats {
+  std::uint64_t writes = 0, reads = 0;   // accepted
+  LossCounter overflow;                  // write while full (the word is lost)
+  LossCounter underflow;                 // read while empty (nothing delivered)
+  std::uint64_t write_stalls = 0, read_stalls = 0;  // refused requests of holding sides (not loss)
+  unsigned high_water = 0;               // max write-side level (wptr - synchronized rptr)
+};
+
+class AsyncFifo {
+ public:
+  enum Side { kWrite = 0, kRead = 1 };
+  struct Config {
+    std::string name = "fifo";
+    unsigned depth = 32;  // power of two >= 2 (Cummings: ASIZE address bits)
+    unsigned width = 32;  // 1..32 data bits
+    Clock wclk, rclk;
+  };
+  // Throws InputError on a bad configuration.
+  explicit AsyncFifo(const Config& cfg);
+
+  const Config& config() const { return cfg_; }
+  const Clock& clock(Side s) const { return s == kWrite ? cfg_.wclk : cfg_.rclk; }
+
+  // Attach a producer (kWrite) or consumer (kRead) schedule; that side is then driven lazily.
+  void attach(Side s, SideSchedule* sched);
+  SideSchedule* attached(Side s) const { return ext_[s].sched; }
+
+  // Direct side, edges strictly increasing, called only for edges where inc is asserted.
+  // Returns whether the word was taken / delivered; a refused access is counted as loss.
+  bool write_edge(std::uint64_t k, std::uint32_t data);
+  bool read_edge(std::uint64_t i, std::uint32_t* data);
+  // Word a FWFT read at edge i would return (the head), valid when not empty.
+  std::uint32_t head() const { return mem_[r_total() % cfg_.depth]; }
+
+  // Registered flags and pointer-difference levels after edge k of their own domain
+  // (k = -1: reset state). These advance the attached side as needed.
+  bool wfull_after(std::int64_t k);
+  bool rempty_after(std::int64_t i);
+  // Levels from the registers after edge k: wbin - gray2bin(wq2_rptr), which reflects reads
+  // before tw(k-1); gray2bin(rq2_wptr) - rbin likewise (one edge fresher than the flags).
+  unsigned wlevel_after(std::int64_t k);
+  unsigned rlevel_after(std::int64_t i);
+
+  // Evaluate the attached side for all its edges at times < t.
+  void advance_attached_to(ps_t t);
+  // Time of the attached side's accepted access number n (1-based), evaluating it as needed but
+  // not at or past t_limit (then kNever). Precondition: the direct side does nothing until then.
+  // Returns 0 if that access is older than the retained history.
+  ps_t attached_accept_time(std::uint64_t n, ps_t t_limit);
+
+  std::uint64_t w_total() const { return log_[kWrite].total(); }
+  std::uint64_t r_total() const { return log_[kRead].total(); }
+  unsigned occupancy() const { return static_cast<unsigned>(w_total() - r_total()); }
+  const FifoStats& stats() const { return stats_; }
+  // Requests of the attached side evaluated so far (accepted + refused).
+  std::uint64_t attached_requests(Side s) const { return ext_[s].seq; }
+
+ private:
+  struct Log {
+    std::deque<ps_t> t;
+    std::uint64_t base = 0;  // entries dropped from the front
+    ps_t floor = 0;          // all dropped entries were < floor
+    std::uint64_t total() const { return base + t.size(); }
+    std::uint64_t count_lt(ps_t x) const;
+    std::uint64_t count_le(ps_t x) const { return x == kNever ? total() : count_lt(x + 1); }
+    void gc(ps_t keep_from);
+  };
+  struct Ext {
+    SideSchedule* sched = nullptr;
+    bool have_next = false;
+    std::uint64_t next = 0;      // edge of the pending request
+    std::uint64_t min_edge = 0;  // next request at or after this edge
+    std::uint64_t seq = 0;
+    bool ended = false;
+  };
+
+  bool flag_after(Side s, std::int64_t k);
+  unsigned level_after(Side s, std::int64_t k);
+  std::uint64_t own_count(Side s, std::int64_t k) const;
+  std::uint64_t other_sync_count(Side s, std::int64_t k, int lag) const;
+  bool step_attached(Side s, ps_t t_limit);  // one request; false if none before t_limit
+  void accept(Side s, std::uint64_t k, std::uint32_t in, std::uint32_t* out);
+  void maybe_gc();
+
+  Config cfg_;
+  std::uint32_t mask_;
+  std::vector<std::uint32_t> mem_;
+  Log log_[2];
+  Ext ext_[2];
+  ps_t last_direct_ps_[2] = {0, 0};
+  std::int64_t last_direct_edge_[2] = {-1, -1};
+  FifoStats stats_;
+};
+
+}  // namespace stereovp::mem

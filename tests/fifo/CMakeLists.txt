@@ -1,0 +1,3 @@
+stereovp_add_test(test_fifo_model SOURCES test_fifo_model.cpp LIBS stereovp_fifo LABELS fifo)
+stereovp_add_test(test_fifo_cosim SOURCES test_fifo_cosim.cpp
+  LIBS stereovp_fifo stereovp_rtl_fifo stereovp_rtl_fifo_a3 LABELS fifo rtl TIMEOUT 300)

@@ -1,0 +1,232 @@
+// RTL/model co-simulation of the async FIFO: the Verilated rtl/fifo/async_fifo.v, the register-level
+// reference (ref_fifo.h) and the closed-form transaction model (async_fifo.h) are driven with the
+// same random, bursty write/read requests under unrelated clock pairs with random phases. Flags
+// after every edge, accepted/refused decisions, read data and loss counts must be identical.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "Vasync_fifo.h"
+#include "Vasync_fifo_a3.h"
+#include "fifo/async_fifo.h"
+#include "fifo/ref_fifo.h"
+#include "verilated.h"
+
+using namespace stereovp::mem;
+
+namespace {
+
+// Bursty request pattern: alternating on/off phases with random lengths and densities.
+std::vector<bool> bursty(std::mt19937_64& rng, std::size_t n, double mean_rate) {
+  std::vector<bool> v(n);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::size_t i = 0;
+  while (i < n) {
+    const std::size_t len = 1 + rng() % 80;
+    const double p = u(rng) < 0.5 ? std::min(1.0, mean_rate * (1.0 + u(rng) * 2.0)) : mean_rate * u(rng) * 0.3;
+    for (std::size_t j = 0; j < len && i < n; ++j, ++i) v[i] = u(rng) < p;
+  }
+  return v;
+}
+
+// A schedule of precomputed request edges (attached-side variant).
+class VecSchedule : public SideSchedule {
+ public:
+  VecSchedule(const std::vector<bool>& inc, const std::vector<std::uint32_t>& data) : data_(data) {
+    for (std::size_t k = 0; k < inc.size(); ++k)
+      if (inc[k]) edges_.push_back(k);
+  }
+  std::uint64_t next_request(std::uint64_t e) override {
+    while (pos_ < edges_.size() && edges_[pos_] < e) ++pos_;
+    return pos_ < edges_.size() ? edges_[pos_] : kNever;
+  }
+  std::uint32_t data(std::uint64_t) override { return data_[edges_[pos_]]; }
+  void outcome(std::uint64_t, std::uint64_t edge, bool accepted, std::uint32_t word) override {
+    out.push_back({edge, accepted, word});
+  }
+  struct Out { std::uint64_t edge; bool accepted; std::uint32_t word; };
+  std::vector<Out> out;
+
+ private:
+  std::vector<std::uint64_t> edges_;
+  std::size_t pos_ = 0;
+  const std::vector<std::uint32_t>& data_;
+};
+
+enum class Mode { kBothDirect, kWriterAttached, kReaderAttached };
+
+struct CosimCase {
+  double wmhz, rmhz;
+  unsigned asize;
+  Mode mode;
+  std::uint64_t seed;
+};
+
+template <class Top>
+void run_cosim(const CosimCase& cc) {
+  std::mt19937_64 rng(cc.seed);
+  const unsigned depth = 1u << cc.asize;
+  const Clock wclk = Clock::mhz(cc.wmhz, rng() % 100000);
+  const Clock rclk = Clock::mhz(cc.rmhz, rng() % 100000);
+  // Simulated span: enough edges of the slower clock for thousands of flag transitions.
+  const ps_t span = 2'000'000'000;  // 2 ms
+  const std::size_t nw = wclk.at_or_after(span), nr = rclk.at_or_after(span);
+  // Mean request rates chosen so that both sides spend time blocked.
+  const double ratio = cc.rmhz / cc.wmhz;  // reads per write edge at equal throughput
+  const std::vector<bool> winc = bursty(rng, nw, std::min(1.0, ratio) * 0.9);
+  const std::vector<bool> rinc = bursty(rng, nr, std::min(1.0, 1.0 / ratio) * 0.9);
+  std::vector<std::uint32_t> wdata(nw);
+  for (auto& d : wdata) d = static_cast<std::uint32_t>(rng());
+
+  auto ctx = std::make_unique<VerilatedContext>();
+  auto top = std::make_unique<Top>(ctx.get());
+  top->wclk = 0; top->rclk = 0; top->winc = 0; top->rinc = 0; top->wdata = 0;
+  top->wrst_n = 1; top->rrst_n = 1;  // a real falling edge of the asynchronous resets
+  top->eval();
+  top->wrst_n = 0; top->rrst_n = 0;
+  top->eval();
+  top->wrst_n = 1; top->rrst_n = 1;
+  top->eval();
+
+  RefAsyncFifo ref(depth, 32);
+  AsyncFifo::Config fc;
+  fc.name = "cosim"; fc.depth = depth; fc.wclk = wclk; fc.rclk = rclk;
+  AsyncFifo model(fc);
+  VecSchedule wsched(winc, wdata), rsched(rinc, wdata);
+  if (cc.mode == Mode::kWriterAttached) model.attach(AsyncFifo::kWrite, &wsched);
+  if (cc.mode == Mode::kReaderAttached) model.attach(AsyncFifo::kRead, &rsched);
+
+  std::uint64_t rtl_ovf = 0, rtl_udf = 0, full_edges = 0, empty_edges = 0, rtl_writes = 0, rtl_reads = 0;
+  std::vector<VecSchedule::Out> rtl_w, rtl_r;  // per request outcome in the RTL
+  std::size_t kw = 0, kr = 0;
+  while (kw < nw && kr < nr) {
+    const ps_t tw = wclk.edge(kw), tr = rclk.edge(kr);
+    const ps_t t = std::min(tw, tr);
+    const bool we = tw == t, re = tr == t;
+    const bool wi = we && winc[kw], ri = re && rinc[kr];
+    top->winc = wi; top->wdata = we ? wdata[kw] : 0; top->rinc = ri;
+    top->eval();
+    const bool pre_full = top->wfull, pre_empty = top->rempty;
+    const std::uint32_t pre_rdata = top->rdata;
+    if (we) top->wclk = 1;
+    if (re) top->rclk = 1;
+    top->eval();
+    top->wclk = 0; top->rclk = 0;
+    top->eval();
+
+    RefAsyncFifo::Edge e;
+    e.wedge = we; e.winc = wi; e.wdata = we ? wdata[kw] : 0; e.redge = re; e.rinc = ri;
+    const auto res = ref.step(e);
+    if (we) {
+      ASSERT_EQ(res.w_overflow, wi && pre_full) << "write edge " << kw;
+      ASSERT_EQ(ref.wfull(), static_cast<bool>(top->wfull)) << "ref wfull after write edge " << kw
+          << " t=" << t << " re=" << re << " ri=" << ri << " wi=" << wi << " wlevel=" << ref.wlevel();
+      if (wi) {
+        rtl_w.push_back({kw, !pre_full, wdata[kw]});
+        rtl_ovf += pre_full;
+        rtl_writes += !pre_full;
+      }
+      full_edges += top->wfull;
+    }
+    if (re) {
+      ASSERT_EQ(res.r_underflow, ri && pre_empty) << "read edge " << kr;
+      ASSERT_EQ(ref.rempty(), static_cast<bool>(top->rempty)) << "ref rempty after read edge " << kr;
+      if (ri) {
+        if (!pre_empty) {
+          ASSERT_EQ(res.rdata, pre_rdata) << "ref data at read edge " << kr;
+        }
+        rtl_r.push_back({kr, !pre_empty, pre_empty ? 0u : pre_rdata});
+        rtl_udf += pre_empty;
+        rtl_reads += !pre_empty;
+      }
+      empty_edges += top->rempty;
+    }
+    // The transaction model: direct sides act now (time order), attached sides lazily.
+    if (we && cc.mode != Mode::kWriterAttached) {
+      if (wi) {
+        ASSERT_EQ(model.write_edge(kw, wdata[kw]), !pre_full) << "model write at edge " << kw;
+      }
+      ASSERT_EQ(model.wfull_after(static_cast<std::int64_t>(kw)), static_cast<bool>(top->wfull))
+          << "model wfull after write edge " << kw << " (" << cc.wmhz << "/" << cc.rmhz << ")";
+      ASSERT_EQ(model.wlevel_after(static_cast<std::int64_t>(kw)), ref.wlevel()) << "wlevel " << kw;
+    }
+    if (re && cc.mode != Mode::kReaderAttached) {
+      if (ri) {
+        std::uint32_t d = 0;
+        ASSERT_EQ(model.read_edge(kr, &d), !pre_empty) << "model read at edge " << kr;
+        if (!pre_empty) {
+          ASSERT_EQ(d, pre_rdata) << "model data at read edge " << kr;
+        }
+      }
+      ASSERT_EQ(model.rempty_after(static_cast<std::int64_t>(kr)), static_cast<bool>(top->rempty))
+          << "model rempty after read edge " << kr << " (" << cc.wmhz << "/" << cc.rmhz << ")";
+      ASSERT_EQ(model.rlevel_after(static_cast<std::int64_t>(kr)), ref.rlevel()) << "rlevel " << kr;
+    }
+    if (we) ++kw;
+    if (re) ++kr;
+  }
+  // Attached side: evaluate the rest of its span and compare request by request.
+  const ps_t end = std::min(wclk.edge(kw), rclk.edge(kr));
+  model.advance_attached_to(end);
+  if (cc.mode == Mode::kWriterAttached) {
+    ASSERT_EQ(wsched.out.size(), rtl_w.size());
+    for (std::size_t j = 0; j < rtl_w.size(); ++j) {
+      ASSERT_EQ(wsched.out[j].edge, rtl_w[j].edge);
+      ASSERT_EQ(wsched.out[j].accepted, rtl_w[j].accepted) << "attached write at edge " << rtl_w[j].edge;
+    }
+  }
+  if (cc.mode == Mode::kReaderAttached) {
+    ASSERT_EQ(rsched.out.size(), rtl_r.size());
+    for (std::size_t j = 0; j < rtl_r.size(); ++j) {
+      ASSERT_EQ(rsched.out[j].edge, rtl_r[j].edge);
+      ASSERT_EQ(rsched.out[j].accepted, rtl_r[j].accepted) << "attached read at edge " << rtl_r[j].edge;
+      ASSERT_EQ(rsched.out[j].word, rtl_r[j].word) << "attached read data at edge " << rtl_r[j].edge;
+    }
+  }
+  EXPECT_EQ(model.stats().overflow.count, rtl_ovf);
+  EXPECT_EQ(model.stats().underflow.count, rtl_udf);
+  EXPECT_EQ(model.stats().writes, rtl_writes);
+  EXPECT_EQ(model.stats().reads, rtl_reads);
+  // The test must have exercised both flags and both kinds of loss.
+  EXPECT_GT(rtl_ovf, 10u);
+  EXPECT_GT(rtl_udf, 10u);
+  EXPECT_GT(full_edges, 100u);
+  EXPECT_GT(empty_edges, 100u);
+  ::testing::Test::RecordProperty("overflows", std::to_string(rtl_ovf));
+  ::testing::Test::RecordProperty("underflows", std::to_string(rtl_udf));
+}
+
+class FifoCosim : public ::testing::TestWithParam<CosimCase> {};
+
+TEST_P(FifoCosim, RtlAndModelsAgreeEdgeForEdge) {
+  const CosimCase& cc = GetParam();
+  if (cc.asize == 5) run_cosim<Vasync_fifo>(cc);
+  else run_cosim<Vasync_fifo_a3>(cc);
+}
+
+std::vector<CosimCase> cases() {
+  std::vector<CosimCase> v;
+  const double pairs[][2] = {{96, 50}, {50, 96}, {50, 10}, {10, 50}, {50, 25.175}, {25.175, 50}, {50, 50}};
+  std::uint64_t seed = 1;
+  for (const auto& p : pairs)
+    for (unsigned asize : {5u, 3u})
+      for (Mode m : {Mode::kBothDirect, Mode::kWriterAttached, Mode::kReaderAttached})
+        v.push_back({p[0], p[1], asize, m, seed++ * 7919});
+  return v;
+}
+
+std::string case_name(const ::testing::TestParamInfo<CosimCase>& i) {
+  auto mhz = [](double f) {
+    std::string s = std::to_string(static_cast<int>(f * 1000 + 0.5));
+    return s;
+  };
+  const char* m = i.param.mode == Mode::kBothDirect ? "direct" : i.param.mode == Mode::kWriterAttached ? "wsched" : "rsched";
+  return "w" + mhz(i.param.wmhz) + "kHz_r" + mhz(i.param.rmhz) + "kHz_d" + std::to_string(1u << i.param.asize) + "_" + m;
+}
+
+INSTANTIATE_TEST_SUITE_P(ClockPairs, FifoCosim, ::testing::ValuesIn(cases()), case_name);
+
+}  // namespace
