@@ -1,2 +1,3 @@
 # Synthesizable Verilog, Verilated for the platform and the co-verification tests.
+add_subdirectory(pu)
 add_subdirectory(fifo)

@@ -1,0 +1,11 @@
+# Direct C++ driver of the Verilated processing unit (no SystemC).
+add_library(stereovp_pu_rtl STATIC pu_rtl_direct.cpp)
+target_include_directories(stereovp_pu_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(stereovp_pu_rtl PUBLIC stereovp_pu_verilated ${OpenCV_LIBS})
+target_include_directories(stereovp_pu_rtl SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_compile_options(stereovp_pu_rtl PRIVATE ${STEREOVP_WARNINGS})
+if(STEREOVP_PU_TRACE)
+  target_compile_definitions(stereovp_pu_rtl PRIVATE STEREOVP_PU_TRACE=1)
+endif()
+# Verilator's runtime headers are not warning-clean under -Wextra.
+target_include_directories(stereovp_pu_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)

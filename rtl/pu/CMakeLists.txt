@@ -1,0 +1,35 @@
+# The disparity processing unit: one Verilated library per architecture of the thesis (Table 4.1).
+#   stereovp_pu_arch<N>  ->  class Vpu_arch<N> (header Vpu_arch<N>.h), top module pu_arch<N>
+# Single-threaded, no tracing (opt in with -DSTEREOVP_PU_TRACE=ON).
+option(STEREOVP_PU_TRACE "Verilate the PU with VCD tracing support" OFF)
+
+set(STEREOVP_PU_RTL
+  ${CMAKE_CURRENT_SOURCE_DIR}/stereo_pu.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/pu_linebuf.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/pu_cand.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/pu_cmp_tree.v
+)
+set(STEREOVP_PU_RTL ${STEREOVP_PU_RTL} PARENT_SCOPE)
+
+set(_pu_trace)
+if(STEREOVP_PU_TRACE)
+  set(_pu_trace TRACE)
+endif()
+
+add_library(stereovp_pu_verilated INTERFACE)
+foreach(arch 1 2 3 4 5)
+  set(lib stereovp_pu_arch${arch})
+  add_library(${lib} STATIC)
+  verilate(${lib}
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/arch/pu_arch${arch}.v ${STEREOVP_PU_RTL}
+    TOP_MODULE pu_arch${arch}
+    PREFIX Vpu_arch${arch}
+    DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/Vpu_arch${arch}
+    ${_pu_trace}
+    VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-fatal
+    OPT_FAST -O2
+    OPT_SLOW -O1
+  )
+  set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(stereovp_pu_verilated INTERFACE ${lib})
+endforeach()

@@ -1,0 +1,222 @@
+// Disparity processing unit (PU): SAD + similarity block matching, one disparity pixel per step.
+// See docs/rtl.md for the block diagram, the interfaces and the latency.
+//
+//   input words --> unpack --> primary line buffers (L, R) --> secondary line buffers (windows)
+//   --> WIN x WIN x DMAX abs-diff array / SAD trees / SIM counters (registered keys)
+//   --> comparator tree (registered disparity) --> border mux, word packing --> output word
+//
+// A step moves every pipeline register by one pixel. It happens in a cycle where both input
+// FIFOs have a word (or the frame's input is all read and the pipeline is draining) and the
+// output word register is free (or is being written). Stalls therefore stop the whole pipeline
+// and never lose or duplicate a pixel.
+module stereo_pu #(
+  parameter WIN       = 5,      // window w (3 or 5)
+  parameter DMAX      = 64,     // disparity range D (power of two: 32 or 64)
+  parameter LINEBUF   = "MEM",  // primary line buffer: "REG" or "MEM"
+  parameter REUSE     = 1,      // 1: thesis eq. 3.14 data reuse
+  parameter MAX_WIDTH = 1024
+) (
+  input  wire        clk,
+  input  wire        rst,          // synchronous, active high
+  // control / status
+  input  wire        start,        // sampled when !busy: begin a frame with width/height/threshold
+  /* verilator lint_off UNUSEDSIGNAL */  // bits above MAX_WIDTH are ignored (W <= MAX_WIDTH)
+  input  wire [15:0] width,        // WIN <= W <= MAX_WIDTH
+  /* verilator lint_on UNUSEDSIGNAL */
+  input  wire [15:0] height,       // H >= WIN
+  input  wire [7:0]  threshold,    // T of SIM = #(diff < T)
+  output wire        busy,
+  output wire        done,         // sticky: set when the frame's last word is written, cleared by start
+  output wire [31:0] frame_count,  // frames completed since reset
+  output wire [31:0] stall_count,  // stall cycles of the current / last frame
+  // left and right pixel words: read side of first-word-fall-through FIFOs
+  input  wire        l_empty,
+  output wire        l_rinc,
+  input  wire [31:0] l_rdata,
+  input  wire        r_empty,
+  output wire        r_rinc,
+  input  wire [31:0] r_rdata,
+  // disparity words: write side of a FIFO
+  input  wire        o_full,
+  output wire        o_winc,
+  output wire [31:0] o_wdata
+);
+  localparam R    = (WIN - 1) / 2;
+  localparam XW   = $clog2(MAX_WIDTH + 1);
+  localparam YW   = 16;
+  localparam SADW = $clog2(WIN * WIN * 255 + 1);
+  localparam SIMW = $clog2(WIN * WIN + 1);
+  localparam KW   = 1 + SADW + SIMW;
+  localparam IW   = $clog2(DMAX);
+  localparam NRC  = DMAX + WIN - 1;            // right window columns
+  localparam PIPE = 4;                         // linebuf col, window, key, disparity registers
+  localparam LW   = XW + 2;                    // lead counter width (latency < 4*MAX_WIDTH)
+  localparam [XW-1:0] RX = R;
+  localparam [YW-1:0] RY = R;
+
+  // ---------------------------------------------------------------- control
+  reg          stepping;      // steps remain (until the last output pixel is packed)
+  reg          pend;          // o_wdata holds a word not yet written
+  reg          done_q;
+  reg [31:0]   frames, stalls;
+  reg [XW-1:0] wm1, wmr;      // W-1, W-r
+  reg [YW-1:0] hm1, hmr;      // H-1, H-r
+  reg [7:0]    t_q;
+  reg [XW-1:0] xi;            // input pixel position
+  reg [YW-1:0] yi;
+  reg          in_act;        // input pixels remain
+  reg [LW-1:0] lead;          // steps before the first output pixel: counts down from latency
+  reg          out_act;       // output pixels are being packed
+  reg [XW-1:0] xo;            // output pixel position
+  reg [YW-1:0] yo;
+  reg [23:0]   acc;           // output bytes 0..2 of the word being packed
+  reg [31:0]   wdata_q;
+
+  wire init    = start & ~busy;
+  wire in_ok   = ~in_act | (~l_empty & ~r_empty);
+  wire out_ok  = ~(pend & o_full);
+  wire en      = stepping & in_ok & out_ok;
+  wire last_in = (xi == wm1) && (yi == hm1);
+  wire word_in = (xi[1:0] == 2'd3) || (xi == wm1);   // last pixel of an input word
+
+  assign busy        = stepping | pend;
+  assign done        = done_q;
+  assign frame_count = frames;
+  assign stall_count = stalls;
+  assign l_rinc      = en & in_act & word_in;
+  assign r_rinc      = l_rinc;
+  assign o_winc      = pend & ~o_full;
+  assign o_wdata     = wdata_q;
+
+  wire [XW-1:0] w_in  = width[XW-1:0];
+  wire [YW-1:0] h_in  = height[YW-1:0];
+  wire [LW-1:0] lat_in = R * {{(LW-XW){1'b0}}, w_in} + R + PIPE - 1;  // latency - 1
+
+  // ---------------------------------------------------------------- input unpacking
+  wire [7:0] px_l = in_act ? l_rdata[8*xi[1:0] +: 8] : 8'd0;
+  wire [7:0] px_r = in_act ? r_rdata[8*xi[1:0] +: 8] : 8'd0;
+
+  // ---------------------------------------------------------------- primary line buffers
+  wire [8*WIN-1:0] col_l, col_r;
+  pu_linebuf #(.WIN(WIN), .MAX_WIDTH(MAX_WIDTH), .LINEBUF(LINEBUF), .XW(XW)) u_lb_l (
+    .clk(clk), .init(init), .width(w_in), .en(en), .px(px_l), .col(col_l));
+  pu_linebuf #(.WIN(WIN), .MAX_WIDTH(MAX_WIDTH), .LINEBUF(LINEBUF), .XW(XW)) u_lb_r (
+    .clk(clk), .init(init), .width(w_in), .en(en), .px(px_r), .col(col_r));
+
+  // ---------------------------------------------------------------- secondary line buffers
+  // Register windows shifted one column per step; the newest column is the highest.
+  reg [8*WIN*WIN-1:0] win_l;
+  reg [8*WIN*NRC-1:0] win_r;
+  reg [XW-1:0]        x1, x2;   // image column of col_* / of the windows' newest column
+  always @(posedge clk) if (en) begin
+    win_l <= {col_l, win_l[8*WIN*WIN-1:8*WIN]};
+    win_r <= {col_r, win_r[8*WIN*NRC-1:8*WIN]};
+    x1    <= xi;
+    x2    <= x1;
+  end
+
+  // ---------------------------------------------------------------- candidates
+  wire [KW*DMAX-1:0] keys;
+  genvar d;
+  generate
+    for (d = 0; d < DMAX; d = d + 1) begin : g_cand
+      pu_cand #(.WIN(WIN), .D_IDX(d), .REUSE(REUSE), .XW(XW), .SADW(SADW), .SIMW(SIMW), .KW(KW)) u_cand (
+        .clk(clk), .en(en), .lw(win_l), .rw(win_r[8*WIN*(DMAX-1-d) +: 8*WIN*WIN]),
+        .t(t_q), .xn(x2), .key(keys[KW*d +: KW]));
+    end
+  endgenerate
+
+  // ---------------------------------------------------------------- comparator tree
+  wire [IW-1:0] best;
+  reg  [IW-1:0] best_q;
+  pu_cmp_tree #(.DMAX(DMAX), .KW(KW), .IW(IW)) u_tree (.keys(keys), .best(best));
+  always @(posedge clk) if (en) best_q <= best;
+
+  // ---------------------------------------------------------------- border, word packing
+  wire       border = (xo < RX) || (xo >= wmr) || (yo < RY) || (yo >= hmr);
+  wire [7:0] v      = border ? 8'd0 : {{(8-IW){1'b0}}, best_q};
+  reg [31:0] word_cur;
+  always @* begin
+    case (xo[1:0])
+      2'd0:    word_cur = {24'd0, v};
+      2'd1:    word_cur = {16'd0, v, acc[7:0]};
+      2'd2:    word_cur = {8'd0, v, acc[15:0]};
+      default: word_cur = {v, acc[23:0]};
+    endcase
+  end
+  wire word_out = (xo[1:0] == 2'd3) || (xo == wm1);
+  wire last_out = (xo == wm1) && (yo == hm1);
+
+  // ---------------------------------------------------------------- sequencing
+  always @(posedge clk) begin
+    if (rst) begin
+      stepping <= 1'b0;
+      pend     <= 1'b0;
+      done_q   <= 1'b0;
+      frames   <= 32'd0;
+      stalls   <= 32'd0;
+      in_act   <= 1'b0;
+      out_act  <= 1'b0;
+    end else begin
+      if (init) begin
+        stepping <= 1'b1;
+        done_q   <= 1'b0;
+        stalls   <= 32'd0;
+        wm1      <= w_in - 1'b1;
+        wmr      <= w_in - RX;
+        hm1      <= h_in - 1'b1;
+        hmr      <= h_in - RY;
+        t_q      <= threshold;
+        xi       <= {XW{1'b0}};
+        yi       <= {YW{1'b0}};
+        in_act   <= 1'b1;
+        lead     <= lat_in;
+        out_act  <= 1'b0;
+        xo       <= {XW{1'b0}};
+        yo       <= {YW{1'b0}};
+      end else begin
+        if ((stepping & ~en) | (~stepping & pend & o_full)) stalls <= stalls + 1'b1;
+        if (o_winc) begin
+          pend <= 1'b0;
+          if (~stepping) begin
+            done_q <= 1'b1;
+            frames <= frames + 1'b1;
+          end
+        end
+        if (en) begin
+          // input side
+          if (in_act) begin
+            if (last_in) in_act <= 1'b0;
+            if (xi == wm1) begin
+              xi <= {XW{1'b0}};
+              yi <= yi + 1'b1;
+            end else begin
+              xi <= xi + 1'b1;
+            end
+          end
+          // output side
+          if (!out_act) begin
+            lead <= lead - 1'b1;
+            if (lead == {LW{1'b0}}) out_act <= 1'b1;
+          end else begin
+            if (word_out) begin
+              wdata_q <= word_cur;
+              pend    <= 1'b1;
+            end
+            acc <= word_cur[23:0];
+            if (last_out) begin
+              stepping <= 1'b0;
+              out_act  <= 1'b0;
+            end
+            if (xo == wm1) begin
+              xo <= {XW{1'b0}};
+              yo <= yo + 1'b1;
+            end else begin
+              xo <= xo + 1'b1;
+            end
+          end
+        end
+      end
+    end
+  end
+endmodule
