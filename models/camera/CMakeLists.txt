@@ -1,0 +1,10 @@
+# D5M camera: sensor registers and frame timing, Bayer readout of image sources, camera interface.
+add_library(stereovp_camera STATIC
+  d5m_registers.cpp
+  d5m_sensor.cpp
+  camera_interface.cpp
+  image_source.cpp
+)
+target_include_directories(stereovp_camera PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(stereovp_camera PUBLIC stereovp_golden ${OpenCV_LIBS})
+target_compile_options(stereovp_camera PRIVATE ${STEREOVP_WARNINGS})

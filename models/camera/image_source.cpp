@@ -1,0 +1,136 @@
+#include "camera/image_source.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "golden/errors.h"
+#include "golden/image_io.h"
+
+namespace stereovp::camera {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class StillSource : public ImageSource {
+ public:
+  StillSource(cv::Mat img, std::string name) : img_(std::move(img)), name_(std::move(name)) {}
+  const cv::Mat& frame(uint64_t) override { return img_; }
+  cv::Size size() const override { return img_.size(); }
+  std::string describe() const override { return "still image " + name_; }
+
+ private:
+  cv::Mat img_;
+  std::string name_;
+};
+
+class FileListSource : public ImageSource {
+ public:
+  FileListSource(std::vector<std::string> files, std::string role, std::string what)
+      : files_(std::move(files)), role_(std::move(role)), what_(std::move(what)) {
+    current_ = golden::read_image(files_.front(), role_);
+  }
+  const cv::Mat& frame(uint64_t n) override {
+    const size_t i = size_t(n % files_.size());
+    loops_ = n / files_.size();
+    if (!loaded_ || i != index_) {
+      cv::Mat img = golden::read_image(files_[i], role_);
+      if (img.size() != current_.size())
+        throw InputError(role_ + " frame '" + files_[i] + "' is " + std::to_string(img.cols) + "x" +
+                         std::to_string(img.rows) + ", the first frame " + std::to_string(current_.cols) + "x" +
+                         std::to_string(current_.rows));
+      current_ = img;
+      index_ = i;
+      loaded_ = true;
+    }
+    return current_;
+  }
+  cv::Size size() const override { return current_.size(); }
+  std::string describe() const override { return what_ + " (" + std::to_string(files_.size()) + " frames)"; }
+
+ private:
+  std::vector<std::string> files_;
+  std::string role_, what_;
+  cv::Mat current_;
+  size_t index_ = 0;
+  bool loaded_ = false;
+};
+
+class VideoSource : public ImageSource {
+ public:
+  VideoSource(const std::string& path, const std::string& role) : path_(path), role_(role) {
+    open();
+    if (!cap_.read(current_) || current_.empty())
+      throw InputError(role + " '" + path + "' is neither a readable image nor a readable video");
+    next_ = 1;
+  }
+  const cv::Mat& frame(uint64_t n) override {
+    while (next_ <= n) {
+      cv::Mat img;
+      if (!cap_.read(img) || img.empty()) {  // end of the video: start again
+        ++loops_;
+        open();
+        if (!cap_.read(img) || img.empty()) throw InputError(role_ + " video '" + path_ + "' stopped delivering frames");
+      }
+      if (img.size() != current_.size()) throw InputError(role_ + " video '" + path_ + "' changes frame size");
+      current_ = img;
+      ++next_;
+    }
+    return current_;
+  }
+  cv::Size size() const override { return current_.size(); }
+  std::string describe() const override { return "video " + path_; }
+
+ private:
+  void open() {
+    cap_.release();
+    if (!cap_.open(path_)) throw InputError(role_ + " '" + path_ + "' is neither a readable image nor a readable video");
+  }
+  std::string path_, role_;
+  cv::VideoCapture cap_;
+  cv::Mat current_;
+  uint64_t next_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<ImageSource> still_image_source(const cv::Mat& image, const std::string& name) {
+  return std::make_unique<StillSource>(image, name);
+}
+
+std::unique_ptr<ImageSource> open_image_source(const std::string& spec, const std::string& role) {
+  std::error_code ec;
+  if (fs::is_directory(spec, ec)) {
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(spec))
+      if (e.is_regular_file() && cv::haveImageReader(e.path().string())) files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError(role + " directory '" + spec + "' holds no image OpenCV can read");
+    return std::make_unique<FileListSource>(files, role, "directory " + spec);
+  }
+  if (spec.find('%') != std::string::npos) {
+    std::vector<std::string> files;
+    for (int i = 0; i < 1000000; ++i) {
+      char buf[4096];
+      std::snprintf(buf, sizeof buf, spec.c_str(), i);
+      if (fs::exists(buf, ec)) {
+        files.push_back(buf);
+      } else if (!files.empty() || i > 1) {
+        break;  // sequences start at 0 or 1 and end at the first gap
+      }
+    }
+    if (files.empty()) throw InputError(role + " sequence '" + spec + "' matches no file (tried numbers 0 and 1)");
+    return std::make_unique<FileListSource>(files, role, "sequence " + spec);
+  }
+  if (!fs::exists(spec, ec)) throw InputError(role + " image '" + spec + "' does not exist");
+  cv::Mat probe;
+  if (cv::haveImageReader(spec)) probe = cv::imread(spec, cv::IMREAD_COLOR);
+  if (!probe.empty()) return std::make_unique<StillSource>(golden::read_image(spec, role), spec);
+  return std::make_unique<VideoSource>(spec, role);
+}
+
+}  // namespace stereovp::camera
