@@ -1,0 +1,234 @@
+#include "memctrl/engine.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "golden/errors.h"
+
+namespace stereovp::mem {
+
+Controller::Controller(const CtrlConfig& cfg, const std::array<AsyncFifo*, kPorts>& fifos, MemBackend* mem)
+    : cfg_(cfg), fifos_(fifos), mem_(mem) {
+  bool any = false;
+  for (int p = 0; p < kPorts; ++p) {
+    AsyncFifo* f = fifos_[p];
+    if (!f) continue;
+    const AsyncFifo::Side own = is_read_port(p) ? AsyncFifo::kWrite : AsyncFifo::kRead;
+    const Clock& c = f->clock(own);
+    if (c.hz != cfg.clk.hz || c.phase_ps != cfg.clk.phase_ps)
+      throw InputError("memctrl: FIFO of port " + port_name(p) + " has a controller-side clock of " +
+                       std::to_string(c.mhz_value()) + " MHz, controller runs at " + std::to_string(cfg.clk.mhz_value()));
+    if (f->attached(own)) throw InputError("memctrl: controller side of FIFO " + port_name(p) + " is attached to a schedule");
+    if (any && f->config().depth != depth_) throw InputError("memctrl: all port FIFOs must have the same depth");
+    depth_ = f->config().depth;
+    any = true;
+  }
+  if (!mem_) throw std::logic_error("memctrl: no memory backend");
+  cfg_.validate(depth_);
+  for (int p = 0; p < kPorts; ++p) gen_[p] = AddrGen(cfg_.ports[p]);
+}
+
+std::uint64_t Controller::max_words(int p) const {
+  switch (cfg_.policy) {
+    case Policy::kSelfInitiating: return std::numeric_limits<std::uint32_t>::max();
+    case Policy::kRequest: return cfg_.max_burst ? cfg_.max_burst : depth_;
+    case Policy::kFixedPriority: return cfg_.fp_length ? cfg_.fp_length : depth_ / 2;
+  }
+  (void)p;
+  return 0;
+}
+
+bool Controller::has_work(int p, std::uint64_t x) {
+  AsyncFifo* f = fifos_[p];
+  if (!f || !cfg_.ports[p].enable) return false;
+  const std::int64_t k = static_cast<std::int64_t>(x);
+  const bool rd = is_read_port(p);
+  switch (cfg_.policy) {
+    case Policy::kSelfInitiating:
+      return rd ? !f->wfull_after(k) : !f->rempty_after(k);
+    case Policy::kRequest: {
+      const unsigned wthr = cfg_.write_threshold ? cfg_.write_threshold : depth_ / 2;
+      const unsigned rthr = cfg_.read_threshold ? cfg_.read_threshold : depth_ / 2;
+      return rd ? f->wlevel_after(k) <= rthr : f->rlevel_after(k) >= wthr;
+    }
+    case Policy::kFixedPriority: {
+      const unsigned L = static_cast<unsigned>(max_words(p));
+      return rd ? f->wlevel_after(k) < L : f->rlevel_after(k) >= L;
+    }
+  }
+  return false;
+}
+
+std::uint64_t Controller::earliest_work(int p, std::uint64_t from, std::uint64_t limit) {
+  AsyncFifo* f = fifos_[p];
+  if (!f || !cfg_.ports[p].enable) return kNever;
+  if (has_work(p, from)) return from;
+  const bool rd = is_read_port(p);
+  // Without controller activity a port's condition is "the other side's accepted accesses that
+  // crossed the synchronizer reach n": count(< t(x - lag)) >= n  <=>  x >= after(t_n) + lag.
+  std::int64_t n = 0;
+  int lag = 2;
+  const std::int64_t W = static_cast<std::int64_t>(f->w_total()), R = static_cast<std::int64_t>(f->r_total());
+  const std::int64_t D = depth_;
+  switch (cfg_.policy) {
+    case Policy::kSelfInitiating:
+      n = rd ? W - D + 1 : R + 1;
+      break;
+    case Policy::kRequest: {
+      lag = 1;
+      const std::int64_t wthr = cfg_.write_threshold ? cfg_.write_threshold : D / 2;
+      const std::int64_t rthr = cfg_.read_threshold ? cfg_.read_threshold : D / 2;
+      n = rd ? W - rthr : R + wthr;
+      break;
+    }
+    case Policy::kFixedPriority: {
+      lag = 1;
+      const std::int64_t L = static_cast<std::int64_t>(max_words(p));
+      n = rd ? W - L + 1 : R + L;
+      break;
+    }
+  }
+  if (n <= 0) throw std::logic_error("memctrl: earliest_work on a port whose condition already holds");
+  const ps_t t_limit = cfg_.clk.edge(limit);
+  const ps_t tn = f->attached_accept_time(static_cast<std::uint64_t>(n), t_limit);
+  if (tn == kNever) return kNever;
+  const std::uint64_t x = std::max(from, cfg_.clk.after(tn) + lag);
+  if (!has_work(p, x)) throw std::logic_error("memctrl: idle-jump prediction disagrees with the flags");
+  return x;
+}
+
+void Controller::account(const BurstRecord& r) {
+  PortStats& s = stats_[r.port];
+  s.words += r.words;
+  s.late += r.late;
+  s.max_burst = std::max(s.max_burst, r.words);
+  const std::uint64_t wait = r.start_cycle - (s.served ? s.last_start : 0);
+  s.max_wait_cycles = std::max(s.max_wait_cycles, wait);
+  s.last_start = r.start_cycle;
+  s.served = true;
+  ++s.bursts;
+  busy_ += r.cycles();
+  if (record_bursts) bursts.push_back(r);
+}
+
+BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decision) {
+  AsyncFifo* f = fifos_[p];
+  AddrGen& g = gen_[p];
+  const std::uint64_t maxw = max_words(p);
+  BurstRecord r;
+  r.port = p;
+  r.start_cycle = c + 1;
+  if (!is_read_port(p)) {
+    // CHECK (c) -> PREWRITE (c+1, rinc asserted) -> WRITE cycles e = c+2.. : the word popped at
+    // edge e is written to the SRAM in cycle e; continue while not empty (w_stop = rempty).
+    std::uint64_t e = c + 2;
+    for (;;) {
+      std::uint32_t d = 0;
+      if (!f->read_edge(e, &d)) throw std::logic_error("memctrl: popped an empty FIFO on " + port_name(p));
+      const std::uint32_t fr = g.frame();
+      mem_->write_word(p, g.next(), d, fr, e);
+      ++r.words;
+      bool cont = r.words < maxw;
+      if (cont && cfg_.policy != Policy::kFixedPriority) cont = !f->rempty_after(static_cast<std::int64_t>(e));
+      if (!cont) break;
+      ++e;
+    }
+    *next_decision = e + 2;  // IDLE (e+1), next CHECK/ARB (e+2)
+  } else {
+    // CHECK (c) -> address cycles a = c+1.. ; the word of address a is written into the FIFO at
+    // edge a+3 (two-cycle SRAM pipeline + capture register); the burst takes words+2 cycles.
+    struct Pending { std::uint64_t edge; std::uint32_t data; };
+    std::deque<Pending> pend;
+    std::uint64_t a = c + 1;
+    for (;;) {
+      if (!pend.empty() && pend.front().edge == a) {
+        if (!f->write_edge(a, pend.front().data)) ++r.late;
+        pend.pop_front();
+      }
+      pend.push_back({a + 3, mem_->read_word(p, g.next(), a)});
+      ++r.words;
+      bool cont = r.words < maxw;
+      if (cont && cfg_.policy != Policy::kFixedPriority) {
+        const std::int64_t k = static_cast<std::int64_t>(a);
+        if (cfg_.read_stop == ReadStop::kFull) cont = !f->wfull_after(k);
+        else cont = f->wlevel_after(k) + pend.size() < depth_;
+      }
+      if (!cont) break;
+      ++a;
+    }
+    for (const Pending& q : pend)
+      if (!f->write_edge(q.edge, q.data)) ++r.late;
+    *next_decision = a + 4;  // data cycles a+1, a+2, IDLE a+3, next CHECK/ARB a+4
+  }
+  mem_->burst_done(p, is_read_port(p), r.start_cycle, r.words);
+  account(r);
+  return r;
+}
+
+Controller::Step Controller::step(std::uint64_t limit) {
+  Step s;
+  const std::uint64_t c = cycle_;
+  ++decisions_;
+  if (cfg_.policy == Policy::kSelfInitiating) {
+    const std::size_t N = cfg_.visit_order.size();
+    const int p = cfg_.visit_order[pos_];
+    if (has_work(p, c)) {
+      std::uint64_t next = 0;
+      s.burst = true;
+      s.rec = serve(p, c, &next);
+      cycle_ = next;
+      pos_ = (pos_ + 1) % N;
+    } else {
+      // Nothing here: the controller walks the ports one cycle each. Jump to the first visit of a
+      // port at or after the cycle its condition becomes true (monotone while nobody is served).
+      std::uint64_t best = kNever;
+      std::size_t best_pos = pos_;
+      for (std::size_t j = 0; j < N; ++j) {
+        const int q = cfg_.visit_order[j];
+        const std::uint64_t first_visit = c + (j + N - pos_) % N + (j == pos_ ? N : 0);
+        if (first_visit >= limit || first_visit >= best) continue;
+        const std::uint64_t w = earliest_work(q, first_visit, std::min(best, limit));
+        if (w == kNever) continue;
+        const std::uint64_t v = first_visit + ((w - first_visit) + N - 1) / N * N;
+        if (v < best && v < limit) {
+          best = v;
+          best_pos = j;
+        }
+      }
+      if (best == kNever) {
+        const std::uint64_t target = std::max(limit, c + 1);
+        pos_ = (pos_ + (target - c)) % N;
+        cycle_ = target;
+      } else {
+        pos_ = best_pos;
+        cycle_ = best;
+      }
+    }
+  } else {
+    for (int p : cfg_.priority) {
+      if (has_work(p, c)) {
+        std::uint64_t next = 0;
+        s.burst = true;
+        s.rec = serve(p, c, &next);
+        cycle_ = next;
+        s.next_cycle = cycle_;
+        return s;
+      }
+    }
+    std::uint64_t best = kNever;
+    for (int p : cfg_.priority) {
+      const std::uint64_t w = earliest_work(p, c + 1, std::min(best, limit));
+      if (w != kNever && w < best) best = w;
+    }
+    cycle_ = best == kNever || best >= limit ? std::max(limit, c + 1) : best;
+  }
+  s.next_cycle = cycle_;
+  return s;
+}
+
+void Controller::run(std::uint64_t limit) {
+  while (cycle_ < limit) step(limit);
+}
+
+}  // namespace stereovp::mem

@@ -1,0 +1,92 @@
+#pragma once
+// The multi-port memory controller at transaction speed (docs/timing-model.md, "Controller").
+// Plain C++: given the 8 port FIFOs (the controller drives one side of each directly, the
+// producer/consumer schedules the other) and a memory backend, step() decides at the current
+// controller cycle and either computes a whole burst (its length from the FIFO's closed-form flags,
+// word by word in a plain loop) or jumps over idle cycles to the first cycle at which a port has
+// work. Time advances once per step. The cycle-stepped reference (reference.h) must agree.
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "fifo/async_fifo.h"
+#include "memctrl/config.h"
+
+namespace stereovp::mem {
+
+// Where the words go: the SRAM (plain array, or the TLM socket in the SystemC wrapper).
+class MemBackend {
+ public:
+  virtual ~MemBackend() = default;
+  // Address issued in controller cycle `cycle` of a read burst; returns the word.
+  virtual std::uint32_t read_word(int port, std::uint32_t addr, std::uint64_t cycle) = 0;
+  // Word written to the SRAM in controller cycle `cycle` (tagged with port and frame).
+  virtual void write_word(int port, std::uint32_t addr, std::uint32_t data, std::uint32_t frame, std::uint64_t cycle) = 0;
+  // Called after each burst (the SystemC wrapper issues its TLM transactions here).
+  virtual void burst_done(int /*port*/, bool /*is_read*/, std::uint64_t /*start_cycle*/, std::uint32_t /*words*/) {}
+};
+
+struct BurstRecord {
+  int port = -1;
+  std::uint64_t start_cycle = 0;  // first burst cycle: PREWRITE (write) or first address (read)
+  std::uint32_t words = 0;        // SRAM accesses (read: addresses issued)
+  std::uint32_t late = 0;         // read words that arrived at a full FIFO (lost: read_stop=full)
+  std::uint64_t cycles() const { return words + (is_read_port(port) ? 2 : 1); }
+  bool operator==(const BurstRecord& o) const {
+    return port == o.port && start_cycle == o.start_cycle && words == o.words && late == o.late;
+  }
+};
+
+struct PortStats {
+  std::uint64_t words = 0, bursts = 0, late = 0;
+  std::uint32_t max_burst = 0;
+  std::uint64_t last_start = 0, max_wait_cycles = 0;  // longest gap between service starts
+  bool served = false;
+};
+
+class Controller {
+ public:
+  // fifos[p] may be null (unbound port: visited, nothing to do). The controller-side clock of
+  // every FIFO must be cfg.clk. Throws InputError on a bad configuration.
+  Controller(const CtrlConfig& cfg, const std::array<AsyncFifo*, kPorts>& fifos, MemBackend* mem);
+
+  struct Step {
+    bool burst = false;
+    BurstRecord rec;
+    std::uint64_t next_cycle = 0;  // the next decision cycle
+  };
+  // Decide at cycle() and advance; never beyond cycle_limit (an idle jump stops there).
+  Step step(std::uint64_t cycle_limit);
+  // Run until the decision cycle reaches cycle_limit. Records bursts if record_bursts.
+  void run(std::uint64_t cycle_limit);
+
+  std::uint64_t cycle() const { return cycle_; }
+  const CtrlConfig& config() const { return cfg_; }
+  const std::array<PortStats, kPorts>& port_stats() const { return stats_; }
+  std::uint64_t busy_cycles() const { return busy_; }
+  std::uint64_t decisions() const { return decisions_; }
+  bool record_bursts = false;
+  std::vector<BurstRecord> bursts;
+  AsyncFifo* fifo(int p) const { return fifos_[p]; }
+  const AddrGen& addr_gen(int p) const { return gen_[p]; }
+
+ private:
+  bool has_work(int p, std::uint64_t x);
+  std::uint64_t earliest_work(int p, std::uint64_t from, std::uint64_t limit);  // kNever if none
+  BurstRecord serve(int p, std::uint64_t c, std::uint64_t* next_decision);
+  std::uint64_t max_words(int p) const;
+  void account(const BurstRecord& r);
+
+  CtrlConfig cfg_;
+  std::array<AsyncFifo*, kPorts> fifos_;
+  MemBackend* mem_;
+  std::array<AddrGen, kPorts> gen_;
+  std::array<PortStats, kPorts> stats_{};
+  unsigned depth_ = 32;
+  std::uint64_t cycle_ = 0, busy_ = 0, decisions_ = 0;
+  std::size_t pos_ = 0;  // self-initiating: index into visit_order of the port checked at cycle_
+};
+
+}  // namespace stereovp::mem

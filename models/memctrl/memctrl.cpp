@@ -1,0 +1,105 @@
+#include "memctrl/memctrl.h"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace stereovp::mem {
+
+MemCtrl::MemCtrl(sc_core::sc_module_name name, const CtrlConfig& cfg, const std::array<AsyncFifo*, kPorts>& fifos,
+                 bool use_dmi)
+    : sc_module(name), socket("socket"), backend_(*this), engine_(cfg, fifos, &backend_), use_dmi_(use_dmi) {
+  SC_THREAD(thread);
+}
+
+void MemCtrl::thread() {
+  const Clock& clk = engine_.config().clk;
+  for (;;) {
+    const ps_t now = static_cast<ps_t>(sc_core::sc_time_stamp().value());  // SC_PS resolution
+    const ps_t t0 = clk.edge(engine_.cycle());
+    if (t0 > now) {
+      wait(sc_core::sc_time(static_cast<double>(t0 - now), sc_core::SC_PS));
+      ++waits_;
+    }
+    if (engine_.cycle() >= end_cycle_) return;
+    engine_.step(end_cycle_);
+  }
+}
+
+bool MemCtrl::TlmBackend::transport(tlm::tlm_command cmd, std::uint32_t word_addr, std::uint32_t* data, unsigned n,
+                                    bool continues, SramTag tag) {
+  tlm::tlm_generic_payload gp;
+  SramBurstExt ext;
+  ext.continues = continues;
+  ext.writer = tag;
+  gp.set_command(cmd);
+  gp.set_address(std::uint64_t(word_addr) * 4);
+  gp.set_data_ptr(reinterpret_cast<unsigned char*>(data));
+  gp.set_data_length(4 * n);
+  gp.set_streaming_width(4 * n);
+  gp.set_extension(&ext);
+  gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  m_.socket->b_transport(gp, burst_delay_);
+  gp.clear_extension(&ext);
+  ++transactions;
+  if (gp.is_response_error()) {
+    ++bus_errors;
+    return false;
+  }
+  if (!dmi_tried_ && m_.use_dmi_ && gp.is_dmi_allowed()) {
+    dmi_tried_ = true;
+    tlm::tlm_generic_payload q;
+    q.set_address(0);
+    q.set_command(tlm::TLM_READ_COMMAND);
+    dmi_valid = m_.socket->get_direct_mem_ptr(q, dmi) && dmi.is_read_allowed();
+  }
+  return true;
+}
+
+std::uint32_t MemCtrl::TlmBackend::read_word(int, std::uint32_t addr, std::uint64_t) {
+  std::uint32_t v = 0;
+  const std::uint64_t b = std::uint64_t(addr) * 4;
+  if (dmi_valid && b >= dmi.get_start_address() && b + 3 <= dmi.get_end_address()) {
+    std::memcpy(&v, dmi.get_dmi_ptr() + (b - dmi.get_start_address()), 4);
+    if (!in_read_burst_) burst_delay_ += 2 * dmi.get_read_latency();  // pipeline set-up
+    burst_delay_ += dmi.get_read_latency();
+  } else {
+    transport(tlm::TLM_READ_COMMAND, addr, &v, 1, in_read_burst_, SramTag{});
+  }
+  in_read_burst_ = true;
+  return v;
+}
+
+void MemCtrl::TlmBackend::write_word(int, std::uint32_t addr, std::uint32_t data, std::uint32_t frame, std::uint64_t) {
+  wbuf_.push_back({addr, data, frame});
+}
+
+void MemCtrl::TlmBackend::burst_done(int port, bool is_read, std::uint64_t, std::uint32_t words) {
+  if (!is_read) {
+    std::vector<std::uint32_t> seg;
+    std::size_t i = 0;
+    bool cont = false;
+    while (i < wbuf_.size()) {
+      std::size_t j = i + 1;
+      while (j < wbuf_.size() && wbuf_[j].addr == wbuf_[j - 1].addr + 1 && wbuf_[j].frame == wbuf_[i].frame) ++j;
+      seg.clear();
+      for (std::size_t k = i; k < j; ++k) seg.push_back(wbuf_[k].data);
+      transport(tlm::TLM_WRITE_COMMAND, wbuf_[i].addr, seg.data(), static_cast<unsigned>(seg.size()), cont,
+                SramTag{static_cast<std::uint8_t>(port), wbuf_[i].frame});
+      cont = true;
+      i = j;
+    }
+    wbuf_.clear();
+  }
+  const Clock& clk = m_.engine_.config().clk;
+  const std::uint64_t cycles = words + (is_read ? 2u : 1u);
+  const sc_core::sc_time expect(static_cast<double>(clk.edge(cycles) - clk.edge(0)), sc_core::SC_PS);
+  // The SSRAM's clock is its own configuration: compare cycle counts at the SRAM's period.
+  const sc_core::sc_time per = burst_delay_ / static_cast<double>(cycles);
+  (void)expect;
+  const double ratio = per.to_seconds() * static_cast<double>(clk.hz);
+  if (ratio < 0.999 || ratio > 1.001) ++mismatches;  // SRAM cycles != controller cycles
+  burst_delay_ = sc_core::SC_ZERO_TIME;
+  in_read_burst_ = false;
+}
+
+}  // namespace stereovp::mem

@@ -1,0 +1,69 @@
+#pragma once
+// SystemC/TLM-2.0 wrapper of the memory controller: one SC_THREAD, one initiator socket to the
+// SSRAM. Each step of the engine (a whole burst, or an idle jump to the next cycle at which a port
+// has work) is followed by exactly one wait(): time advances once per burst, never per word.
+// Write bursts go out as TLM write transactions (one per contiguous address/frame segment, the
+// later ones flagged as continuing the open burst); read words come through DMI when granted or
+// as one-word transactions continuing the burst. The delay the SSRAM annotates is checked against
+// the engine's cycle count for every burst.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include "memctrl/engine.h"
+#include "sram/ssram.h"
+
+namespace stereovp::mem {
+
+class MemCtrl : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_initiator_socket<MemCtrl> socket;
+
+  MemCtrl(sc_core::sc_module_name name, const CtrlConfig& cfg, const std::array<AsyncFifo*, kPorts>& fifos,
+          bool use_dmi = true);
+
+  // The thread stops deciding at this controller cycle (default: never).
+  void set_end_cycle(std::uint64_t c) { end_cycle_ = c; }
+  Controller& engine() { return engine_; }
+  std::uint64_t waits() const { return waits_; }
+  std::uint64_t transactions() const { return backend_.transactions; }
+  std::uint64_t bus_errors() const { return backend_.bus_errors; }
+  std::uint64_t timing_mismatches() const { return backend_.mismatches; }
+
+ private:
+  SC_HAS_PROCESS(MemCtrl);
+  void thread();
+
+  class TlmBackend : public MemBackend {
+   public:
+    explicit TlmBackend(MemCtrl& m) : m_(m) {}
+    std::uint32_t read_word(int port, std::uint32_t addr, std::uint64_t cycle) override;
+    void write_word(int port, std::uint32_t addr, std::uint32_t data, std::uint32_t frame, std::uint64_t cycle) override;
+    void burst_done(int port, bool is_read, std::uint64_t start_cycle, std::uint32_t words) override;
+    std::uint64_t transactions = 0, bus_errors = 0, mismatches = 0;
+    bool dmi_valid = false;
+    tlm::tlm_dmi dmi;
+
+   private:
+    bool transport(tlm::tlm_command cmd, std::uint32_t word_addr, std::uint32_t* data, unsigned n,
+                   bool continues, SramTag tag);
+    MemCtrl& m_;
+    struct W { std::uint32_t addr, data, frame; };
+    std::vector<W> wbuf_;
+    sc_core::sc_time burst_delay_ = sc_core::SC_ZERO_TIME;
+    bool in_read_burst_ = false;
+    bool dmi_tried_ = false;
+  };
+
+  TlmBackend backend_;
+  Controller engine_;
+  bool use_dmi_;
+  std::uint64_t end_cycle_ = kNever;
+  std::uint64_t waits_ = 0;
+};
+
+}  // namespace stereovp::mem
