@@ -5,6 +5,7 @@ add_library(stereovp_golden STATIC
   image_io.cpp
   evaluator.cpp
   matcher.cpp
+  pixel_stream_matcher.cpp
   scene.cpp
   sad_kernel_generic.cpp
   sad_kernel_avx2.cpp

@@ -6,6 +6,7 @@
 
 #include "golden/errors.h"
 #include "golden/matcher.h"
+#include "golden/pixel_stream_matcher.h"
 #include "naive_matcher.h"
 #include "test_images.h"
 
@@ -135,5 +136,49 @@ TEST_P(MatcherMiddlebury, AgreesWithNaive) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, MatcherMiddlebury, ::testing::ValuesIn(stereovp::testing::middlebury_sets()));
+
+}  // namespace
+
+namespace {
+
+// The pixel-streaming form (the processing unit's fast core) against the row-major matcher.
+TEST(PixelStreamMatcher, AgreesWithGoldenAndIsFinalAtPixelXPlusRYPlusR) {
+  std::mt19937 rng(11);
+  for (const auto& c : std::vector<std::tuple<int, int, int>>{{3, 32, 10}, {5, 64, 10}, {3, 64, 0}, {1, 16, 255},
+                                                              {7, 16, 10}, {5, 128, 255}}) {
+    const auto [w, D, T] = c;
+    for (const auto& [W, H] : std::vector<std::pair<int, int>>{{w, w}, {37, 9}, {70, 21}, {150, 12}}) {
+      if (W < w || H < w) continue;
+      for (bool smooth : {false, true}) {
+        const GrayPair p = stereovp::testing::random_pair(rng, W, H, D, smooth);
+        const golden::MatchParams params{w, D, T};
+        const auto want = golden::match(p.left, p.right, W, H, params);
+        golden::PixelStreamMatcher m(W, H, params);
+        const int r = (w - 1) / 2;
+        for (int y = 0; y < H; ++y)
+          for (int x = 0; x < W; ++x) {
+            m.push(p.left[size_t(y * W + x)], p.right[size_t(y * W + x)]);
+            // Every pixel whose (x + r, y + r) is now in is final.
+            if (x >= 2 * r && y >= 2 * r) {
+              ASSERT_EQ(m.disparity(x - r, y - r), want[size_t((y - r) * W + x - r)])
+                  << "w=" << w << " D=" << D << " " << W << "x" << H << " at " << x - r << "," << y - r;
+            }
+          }
+        expect_same(want, m.output(), W, "stream w=" + std::to_string(w));
+        m.reset();
+        for (size_t i = 0; i < p.left.size(); ++i) m.push(p.left[i], p.right[i]);
+        expect_same(want, m.output(), W, "stream after reset");
+      }
+    }
+  }
+}
+
+TEST(PixelStreamMatcher, MiddleburyArch5) {
+  const GrayPair p = stereovp::testing::middlebury_pair("cones");
+  const auto params = golden::params_for_arch(5);
+  golden::PixelStreamMatcher m(p.width, p.height, params);
+  for (size_t i = 0; i < p.left.size(); ++i) m.push(p.left[i], p.right[i]);
+  expect_same(golden::match(p.left, p.right, p.width, p.height, params), m.output(), p.width, "cones");
+}
 
 }  // namespace

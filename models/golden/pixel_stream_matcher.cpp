@@ -1,0 +1,106 @@
+#include "pixel_stream_matcher.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
+#include "errors.h"
+
+namespace stereovp::golden {
+
+PixelStreamMatcher::PixelStreamMatcher(int width, int height, const MatchParams& params)
+    : width_(width), height_(height), p_(params), r_((params.window - 1) / 2) {
+  validate(params);
+  if (width < params.window || height < params.window)
+    throw InputError("image " + std::to_string(width) + "x" + std::to_string(height) + " is smaller than the " +
+                     std::to_string(params.window) + "x" + std::to_string(params.window) + " window");
+  const size_t n = size_t(width) * size_t(height);
+  left_.assign(n, 0);
+  right_.assign(n, 0);
+  out_.assign(n, 0);
+  col_sad_.assign(size_t(width) * size_t(params.range), 0);
+  col_sim_.assign(size_t(width) * size_t(params.range), 0);
+  sum_sad_.assign(size_t(params.range), 0);
+  sum_sim_.assign(size_t(params.range), 0);
+}
+
+void PixelStreamMatcher::reset() {
+  pushed_ = 0;
+  x_ = y_ = 0;
+  std::fill(out_.begin(), out_.end(), 0);
+}
+
+// Column sums at column c over rows row-w+1 .. row, for every candidate d with c - d >= 0:
+// from scratch on the first full window, then incrementally (add the entering row, subtract
+// the leaving one), exactly like the row-major golden matcher.
+void PixelStreamMatcher::column(int c, int row) {
+  const int w = p_.window, D = p_.range, W = width_;
+  const int dmax = std::min(D - 1, c);
+  uint32_t* cs = &col_sad_[size_t(c) * size_t(D)];
+  uint32_t* cm = &col_sim_[size_t(c) * size_t(D)];
+  const int T = p_.threshold;
+  auto diff = [&](int y, int d) {
+    return std::abs(int(left_[size_t(y) * size_t(W) + size_t(c)]) - int(right_[size_t(y) * size_t(W) + size_t(c - d)]));
+  };
+  if (row == w - 1) {
+    for (int d = 0; d <= dmax; ++d) {
+      uint32_t s = 0, m = 0;
+      for (int y = 0; y < w; ++y) {
+        const int a = diff(y, d);
+        s += uint32_t(a);
+        m += a < T;
+      }
+      cs[d] = s;
+      cm[d] = m;
+    }
+  } else {
+    const int leave = row - w;
+    for (int d = 0; d <= dmax; ++d) {
+      const int an = diff(row, d), ao = diff(leave, d);
+      cs[d] = uint32_t(int(cs[d]) + an - ao);
+      cm[d] = uint32_t(int(cm[d]) + (an < T) - (ao < T));
+    }
+  }
+}
+
+// Output pixel (c - r, row - r): minimum of packed keys, smallest SAD, then largest SIM, then d.
+// Loops run over d (contiguous) so they vectorize.
+void PixelStreamMatcher::select(int c, int row) {
+  const int w = p_.window, D = p_.range;
+  const int x = c - r_, y = row - r_;
+  const int n = std::min(D - 1, x - r_) + 1;  // candidates 0 .. n-1
+  uint32_t* s = sum_sad_.data();
+  uint32_t* m = sum_sim_.data();
+  std::fill(s, s + n, 0u);
+  std::fill(m, m + n, 0u);
+  for (int j = c - w + 1; j <= c; ++j) {
+    const uint32_t* cs = &col_sad_[size_t(j) * size_t(D)];
+    const uint32_t* cm = &col_sim_[size_t(j) * size_t(D)];
+    for (int d = 0; d < n; ++d) {
+      s[d] += cs[d];
+      m[d] += cm[d];
+    }
+  }
+  const uint64_t sim_max = uint64_t(w) * uint64_t(w);
+  uint64_t best = ~uint64_t(0);
+  for (int d = 0; d < n; ++d) best = std::min(best, (uint64_t(s[d]) << 24) | ((sim_max - m[d]) << 8) | uint64_t(d));
+  out_[size_t(y) * size_t(width_) + size_t(x)] = uint8_t(best & 0xFF);
+}
+
+void PixelStreamMatcher::push(uint8_t left, uint8_t right) {
+  if (y_ >= height_) return;  // past the frame: ignored until reset()
+  const size_t i = size_t(y_) * size_t(width_) + size_t(x_);
+  left_[i] = left;
+  right_[i] = right;
+  if (y_ >= p_.window - 1) {
+    column(x_, y_);
+    if (x_ >= p_.window - 1) select(x_, y_);
+  }
+  ++pushed_;
+  if (++x_ == width_) {
+    x_ = 0;
+    ++y_;
+  }
+}
+
+}  // namespace stereovp::golden

@@ -1,0 +1,43 @@
+#pragma once
+// The same matching spec (docs/algorithm.md) in pixel-streaming order, for the processing unit's
+// fast core: input pixels arrive one pair at a time in raster order, as the hardware consumes
+// them, and disparity (x, y) is final as soon as pixel (x + r, y + r) is in -- which is what lets
+// the model core emit each output pixel at the same clock as the RTL (its pipeline latency is
+// r*W + r + 4 steps, so that pixel has always arrived). Per pixel it updates the column sums of
+// SAD and SIM for every d (the golden matcher's row-major loop turned column-major), then sums w
+// columns and takes the minimum of packed (SAD, w*w - SIM, d) keys, so the tie rule is exact.
+#include <cstdint>
+#include <vector>
+
+#include "arch.h"
+
+namespace stereovp::golden {
+
+class PixelStreamMatcher {
+ public:
+  // Throws InputError for invalid parameters or an image smaller than the window.
+  PixelStreamMatcher(int width, int height, const MatchParams& params);
+
+  void reset();  // a new frame
+  void push(uint8_t left, uint8_t right);
+  uint64_t pushed() const { return pushed_; }
+
+  // The output frame (W x H, border pixels 0); pixel (x, y) is final once pixel
+  // (min(x + r, W - 1), min(y + r, H - 1)) was pushed.
+  uint8_t disparity(int x, int y) const { return out_[size_t(y) * size_t(width_) + size_t(x)]; }
+  const std::vector<uint8_t>& output() const { return out_; }
+
+ private:
+  void column(int c, int row);
+  void select(int c, int row);
+  int width_, height_;
+  MatchParams p_;
+  int r_;
+  uint64_t pushed_ = 0;
+  int x_ = 0, y_ = 0;
+  std::vector<uint8_t> left_, right_, out_;
+  std::vector<uint32_t> col_sad_, col_sim_;  // [column][d]: sums over the w rows ending at the current row
+  std::vector<uint32_t> sum_sad_, sum_sim_;  // per d, window sums of the pixel being selected
+};
+
+}  // namespace stereovp::golden

@@ -1,0 +1,28 @@
+#pragma once
+// Platform configuration: built-in defaults, a JSON file, then --set key=value overrides, in that
+// order. Every key must exist in the defaults (an unknown key is an error naming it), values keep
+// the defaults' types, and ranges are checked here with the key named. The resolved document is
+// what a run writes to DIR/config.json.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace stereovp::platform {
+
+// The complete default configuration (the schema: every key and its type).
+const nlohmann::json& default_config();
+
+// Merges `file` (may be empty: none) and the overrides ("a.b.c=value"; value parsed as JSON when
+// it is valid JSON, else taken as a string) into the defaults and validates the result.
+// Throws InputError naming the file, key or value at fault.
+nlohmann::json resolve_config(const std::string& file, const std::vector<std::string>& overrides);
+
+// Range and enum checks of a resolved configuration (also run by resolve_config).
+void validate_config(const nlohmann::json& cfg);
+
+// Dotted-path access for the CLI's typed options ("pu.arch" etc.): sets, with the type check.
+void set_config_value(nlohmann::json& cfg, const std::string& dotted_key, const nlohmann::json& value,
+                      const std::string& origin);
+
+}  // namespace stereovp::platform
