@@ -36,47 +36,55 @@ module pu_cand #(
   localparam [XW-1:0] XMIN = D_IDX + 2 * R;
   localparam [SIMW-1:0] NWS = NW;
 
-  wire [8*NW-1:0] dif;
-  wire [NW-1:0]   lt;
-
+  // One generate block per window pixel (row i of column j) keeps every difference a separate
+  // 8-bit signal: cheap for Verilator, and the SAD adder tree is explicit: a chain down each
+  // column, then across the column sums.
   genvar i, j;
   generate
     for (j = 0; j < WIN; j = j + 1) begin : g_col
-      if (REUSE == 0 || j == WIN - 1) begin : g_sub
-        for (i = 0; i < WIN; i = i + 1) begin : g_px
-          wire [7:0] a  = lw[8*(WIN*j+i) +: 8];
-          wire [7:0] b  = rw[8*(WIN*j+i) +: 8];
-          wire [7:0] dd = (a > b) ? a - b : b - a;
-          assign dif[8*(WIN*j+i) +: 8] = dd;
-          assign lt[WIN*j+i]           = dd < t;
+      for (i = 0; i < WIN; i = i + 1) begin : g_px
+        wire [7:0]      dd;   // |L - R|
+        wire            lt;   // dd < T
+        wire [SADW-1:0] ps;   // column partial sums (rows 0..i)
+        wire [SIMW-1:0] pc;
+        if (REUSE == 0 || j == WIN - 1) begin : g_sub
+          wire [7:0] a = lw[8*(WIN*j+i) +: 8];
+          wire [7:0] b = rw[8*(WIN*j+i) +: 8];
+          assign dd = (a > b) ? a - b : b - a;
+          assign lt = dd < t;
+        end else begin : g_reuse
+          // eq. 3.14: this column's difference is the next column's one, one step later.
+          reg [7:0] dq;
+          reg       lq;
+          always @(posedge clk) if (en) begin
+            dq <= g_col[j+1].g_px[i].dd;
+            lq <= g_col[j+1].g_px[i].lt;
+          end
+          assign dd = dq;
+          assign lt = lq;
         end
-      end else begin : g_reuse
-        reg [8*WIN-1:0] dq;
-        reg [WIN-1:0]   lq;
-        always @(posedge clk) if (en) begin
-          dq <= dif[8*WIN*(j+1) +: 8*WIN];
-          lq <= lt[WIN*(j+1) +: WIN];
+        if (i == 0) begin : g_top
+          assign ps = {{(SADW-8){1'b0}}, dd};
+          assign pc = {{(SIMW-1){1'b0}}, lt};
+        end else begin : g_acc
+          assign ps = g_col[j].g_px[i-1].ps + {{(SADW-8){1'b0}}, dd};
+          assign pc = g_col[j].g_px[i-1].pc + {{(SIMW-1){1'b0}}, lt};
         end
-        assign dif[8*WIN*j +: 8*WIN] = dq;
-        assign lt[WIN*j +: WIN]      = lq;
+      end
+      wire [SADW-1:0] ts;     // window partial sums (columns 0..j)
+      wire [SIMW-1:0] tc;
+      if (j == 0) begin : g_first
+        assign ts = g_px[WIN-1].ps;
+        assign tc = g_px[WIN-1].pc;
+      end else begin : g_next
+        assign ts = g_col[j-1].ts + g_px[WIN-1].ps;
+        assign tc = g_col[j-1].tc + g_px[WIN-1].pc;
       end
     end
   endgenerate
 
-  // SAD adder tree (column sums, then across the columns) and the similarity counter.
-  reg [SADW-1:0] sad;
-  reg [SADW-1:0] csum;
-  reg [SIMW-1:0] sim;
-  integer c, r;
-  always @* begin
-    sad = {SADW{1'b0}};
-    for (c = 0; c < WIN; c = c + 1) begin
-      csum = {SADW{1'b0}};
-      for (r = 0; r < WIN; r = r + 1) csum = csum + {{(SADW-8){1'b0}}, dif[8*(WIN*c+r) +: 8]};
-      sad = sad + csum;
-    end
-    sim = $countones(lt);
-  end
+  wire [SADW-1:0] sad = g_col[WIN-1].ts;
+  wire [SIMW-1:0] sim = g_col[WIN-1].tc;
 
   always @(posedge clk) if (en) key <= {xn < XMIN, sad, NWS - sim};
 endmodule

@@ -1,42 +1,29 @@
-// Binary comparator tree over DMAX candidate keys (log2 DMAX levels, combinational).
-// Each node keeps the smaller key; on equal keys the left child, i.e. the smaller d, wins.
-// With key = {invalid, SAD, WIN*WIN - SIM} this is exactly the spec's tie rule:
-// smallest SAD, then largest SIM, then smallest d.
-module pu_cmp_tree #(
-  parameter DMAX = 32,
-  parameter KW   = 17,
-  parameter IW   = $clog2(DMAX)
+// One node of the binary comparator tree (thesis Fig. 4.5: log2 DMAX levels of these, built in
+// stereo_pu). Keeps the smaller key; on equal keys the left input, which always covers the smaller
+// disparities, wins. With key = {invalid, SAD, WIN*WIN - SIM} this is exactly the spec's tie rule:
+// smallest SAD, then largest SIM, then smallest d. The index grows by one bit per level: the new
+// top bit says which child won.
+module pu_cmp_node #(
+  parameter KW = 17,
+  parameter IW = 1,    // index bits of each child's subtree (0 at the leaves)
+  parameter IWP = (IW == 0) ? 1 : IW
 ) (
-  input  wire [KW*DMAX-1:0] keys,   // candidate d at [KW*d +: KW]
-  output wire [IW-1:0]      best
+  input  wire [KW-1:0]       ka,
+  input  wire [KW-1:0]       kb,
+  /* verilator lint_off UNUSEDSIGNAL */  // leaves have no index bits (IW = 0 -> 1-bit dummies)
+  input  wire [IWP-1:0]      ia,
+  input  wire [IWP-1:0]      ib,
+  /* verilator lint_on UNUSEDSIGNAL */
+  output wire [KW-1:0]       k,
+  output wire [IW:0]         ix
 );
-  genvar l, p;
+  wire sel = kb < ka;
+  assign k = sel ? kb : ka;
   generate
-    for (l = 0; l < IW; l = l + 1) begin : g_lv
-      localparam NN = DMAX >> (l + 1);
-      /* verilator lint_off UNUSEDSIGNAL */  // the root's key is not needed
-      wire [KW*NN-1:0]     k;
-      /* verilator lint_on UNUSEDSIGNAL */
-      wire [(l+1)*NN-1:0]  ix;              // index within the node's subtree: l+1 bits
-      for (p = 0; p < NN; p = p + 1) begin : g_nd
-        wire [KW-1:0] ka, kb;
-        wire [l:0]    ia, ib;
-        if (l == 0) begin : g_leaf
-          assign ka = keys[KW*(2*p) +: KW];
-          assign kb = keys[KW*(2*p+1) +: KW];
-          assign ia = 1'b0;
-          assign ib = 1'b1;
-        end else begin : g_inner
-          assign ka = g_lv[l-1].k[KW*(2*p) +: KW];
-          assign kb = g_lv[l-1].k[KW*(2*p+1) +: KW];
-          assign ia = {1'b0, g_lv[l-1].ix[l*(2*p) +: l]};
-          assign ib = {1'b1, g_lv[l-1].ix[l*(2*p+1) +: l]};
-        end
-        wire sel = kb < ka;
-        assign k[KW*p +: KW]     = sel ? kb : ka;
-        assign ix[(l+1)*p +: l+1] = sel ? ib : ia;
-      end
+    if (IW == 0) begin : g_leaf
+      assign ix = sel;
+    end else begin : g_inner
+      assign ix = sel ? {1'b1, ib[IW-1:0]} : {1'b0, ia[IW-1:0]};
     end
   endgenerate
-  assign best = g_lv[IW-1].ix[IW-1:0];
 endmodule

@@ -2,8 +2,9 @@
 // after a pixel enters, the registered image column under it: col[8*i +: 8] is row y-(WIN-1)+i,
 // so col[8*(WIN-1) +: 8] is the pixel that entered.
 //
-// LINEBUF = "REG": WIN-1 register shift chains of MAX_WIDTH pixels (thesis Fig. 4.3); the chain
-//                  is tapped at the run-time width W, the tap feeds the next line's chain.
+// LINEBUF = "REG": WIN-1 register shift chains of MAX_WIDTH pixels (thesis Fig. 4.3), shifted a
+//                  32-bit input word (4 pixels) at a time; each chain is tapped one run-time line
+//                  (ceil(W/4) words) back and the tap feeds the next line's chain.
 // LINEBUF = "MEM": one dual-port memory of (WIN-1)*MAX_WIDTH pixels (thesis Figs. 3.14, 4.4):
 //                  one write pointer wp and WIN-1 read pointers rp[k] = wp - k*W, each a counter
 //                  that wraps at (WIN-1)*W. rp[WIN-1] equals wp (read-before-write: the oldest
@@ -18,32 +19,41 @@ module pu_linebuf #(
   input  wire              init,   // frame start: (re)load the pointers / tap for width
   input  wire [XW-1:0]     width,  // sampled when init is high
   input  wire              en,     // one pixel step
-  input  wire [7:0]        px,
+  input  wire [7:0]        px,     // the pixel entering (0 once the frame's input is read)
+  /* verilator lint_off UNUSEDSIGNAL */  // word/push/bsel are used by "REG" only
+  input  wire [31:0]       word,   // the input word holding px
+  input  wire              push,   // en on the word's last pixel (the word is read)
+  input  wire [1:0]        bsel,   // byte of px in its word (x mod 4)
+  /* verilator lint_on UNUSEDSIGNAL */
   output wire [8*WIN-1:0]  col
 );
   genvar k;
   generate
     if (LINEBUF == "REG") begin : g_reg
-      localparam OW = $clog2(8 * MAX_WIDTH);
-      reg  [OW-1:0]            tap_off;        // 8*(W-1): bit offset of the pixel W steps old
+      // Word-wide shift chains: a line is ceil(W/4) words (lines start on word boundaries), so
+      // the word holding pixel x one line up is always at chain position ceil(W/4)-1 while the
+      // current line's word for x is being read. The chains shift once per input word.
+      localparam NWD = (MAX_WIDTH + 3) / 4;
+      localparam OW  = $clog2(32 * NWD);
+      reg  [OW-1:0]            tap_off;        // 32*(ceil(W/4)-1): bit offset of the word W/4 back
       reg  [8*WIN-1:0]         col_q;
-      wire [8*(WIN-1)-1:0]     taps;           // taps[8*(k-1) +: 8]: pixel k lines up
-      /* verilator lint_off UNUSEDSIGNAL */  // W-1 < MAX_WIDTH: the top bit is always 0
-      wire [XW-1:0]            wm1 = width - 1'b1;
+      wire [32*(WIN-1)-1:0]    taps;           // taps[32*(k-1) +: 32]: word k lines up
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire [XW-1:0]            wpl_m1 = ((width + {{(XW-2){1'b0}}, 2'd3}) >> 2) - 1'b1;
       /* verilator lint_on UNUSEDSIGNAL */
-      always @(posedge clk) if (init) tap_off <= {wm1[OW-4:0], 3'b000};
+      always @(posedge clk) if (init) tap_off <= {wpl_m1[OW-6:0], 5'b00000};
       for (k = 1; k < WIN; k = k + 1) begin : g_line
-        reg  [8*MAX_WIDTH-1:0] chain;          // chain[8*j +: 8]: pixel j+1 steps old
-        wire [7:0]             chain_in;
+        reg  [32*NWD-1:0] chain;               // chain[32*j +: 32]: word j+1 pushes old
+        wire [31:0]       chain_in;
         if (k == 1) begin : g_first
-          assign chain_in = px;
+          assign chain_in = word;
         end else begin : g_next
-          assign chain_in = taps[8*(k-2) +: 8];
+          assign chain_in = taps[32*(k-2) +: 32];
         end
-        always @(posedge clk) if (en) chain <= {chain[8*MAX_WIDTH-9:0], chain_in};
-        assign taps[8*(k-1) +: 8] = chain[tap_off +: 8];
+        always @(posedge clk) if (push) chain <= {chain[32*NWD-33:0], chain_in};
+        assign taps[32*(k-1) +: 32] = chain[tap_off +: 32];
       end
-      always @(posedge clk) if (en) col_q <= {px, reverse_lines(taps)};
+      always @(posedge clk) if (en) col_q <= {px, pick(taps, bsel)};
       assign col = col_q;
     end else begin : g_mem
       localparam DEPTH = (WIN - 1) * MAX_WIDTH;
@@ -85,11 +95,11 @@ module pu_linebuf #(
     end
   endgenerate
 
-  // {line WIN-1 up, ..., line 1 up} from taps ordered {line WIN-1, ..., line 1} -> rows 0..WIN-2.
-  function [8*(WIN-1)-1:0] reverse_lines(input [8*(WIN-1)-1:0] t);
+  // Byte bsel of every tap word, ordered as column rows 0..WIN-2 (tap k -> row WIN-1-k).
+  function [8*(WIN-1)-1:0] pick(input [32*(WIN-1)-1:0] t, input [1:0] b);
     integer i;
     begin
-      for (i = 0; i < WIN - 1; i = i + 1) reverse_lines[8*i +: 8] = t[8*(WIN-2-i) +: 8];
+      for (i = 0; i < WIN - 1; i = i + 1) pick[8*i +: 8] = t[32*(WIN-2-i) + 8*b +: 8];
     end
   endfunction
 endmodule

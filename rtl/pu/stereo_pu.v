@@ -99,9 +99,11 @@ module stereo_pu #(
   // ---------------------------------------------------------------- primary line buffers
   wire [8*WIN-1:0] col_l, col_r;
   pu_linebuf #(.WIN(WIN), .MAX_WIDTH(MAX_WIDTH), .LINEBUF(LINEBUF), .XW(XW)) u_lb_l (
-    .clk(clk), .init(init), .width(w_in), .en(en), .px(px_l), .col(col_l));
+    .clk(clk), .init(init), .width(w_in), .en(en), .px(px_l),
+    .word(l_rdata), .push(l_rinc), .bsel(xi[1:0]), .col(col_l));
   pu_linebuf #(.WIN(WIN), .MAX_WIDTH(MAX_WIDTH), .LINEBUF(LINEBUF), .XW(XW)) u_lb_r (
-    .clk(clk), .init(init), .width(w_in), .en(en), .px(px_r), .col(col_r));
+    .clk(clk), .init(init), .width(w_in), .en(en), .px(px_r),
+    .word(r_rdata), .push(r_rinc), .bsel(xi[1:0]), .col(col_r));
 
   // ---------------------------------------------------------------- secondary line buffers
   // Register windows shifted one column per step; the newest column is the highest.
@@ -116,21 +118,38 @@ module stereo_pu #(
   end
 
   // ---------------------------------------------------------------- candidates
-  wire [KW*DMAX-1:0] keys;
-  genvar d;
+  genvar d, l, p;
   generate
     for (d = 0; d < DMAX; d = d + 1) begin : g_cand
+      wire [KW-1:0] key;
       pu_cand #(.WIN(WIN), .D_IDX(d), .REUSE(REUSE), .XW(XW), .SADW(SADW), .SIMW(SIMW), .KW(KW)) u_cand (
         .clk(clk), .en(en), .lw(win_l), .rw(win_r[8*WIN*(DMAX-1-d) +: 8*WIN*WIN]),
-        .t(t_q), .xn(x2), .key(keys[KW*d +: KW]));
+        .t(t_q), .xn(x2), .key(key));
     end
   endgenerate
 
   // ---------------------------------------------------------------- comparator tree
-  wire [IW-1:0] best;
-  reg  [IW-1:0] best_q;
-  pu_cmp_tree #(.DMAX(DMAX), .KW(KW), .IW(IW)) u_tree (.keys(keys), .best(best));
-  always @(posedge clk) if (en) best_q <= best;
+  // log2 DMAX levels of pu_cmp_node; level l node p covers d = p*2^(l+1) .. (p+1)*2^(l+1)-1.
+  generate
+    for (l = 0; l < IW; l = l + 1) begin : g_lv
+      for (p = 0; p < (DMAX >> (l + 1)); p = p + 1) begin : g_nd
+        /* verilator lint_off UNUSEDSIGNAL */  // the root's key is not needed
+        wire [KW-1:0] k;
+        /* verilator lint_on UNUSEDSIGNAL */
+        wire [l:0]    ix;
+        if (l == 0) begin : g_leaf
+          pu_cmp_node #(.KW(KW), .IW(0)) u_node (
+            .ka(g_cand[2*p].key), .kb(g_cand[2*p+1].key), .ia(1'b0), .ib(1'b0), .k(k), .ix(ix));
+        end else begin : g_inner
+          pu_cmp_node #(.KW(KW), .IW(l)) u_node (
+            .ka(g_lv[l-1].g_nd[2*p].k), .kb(g_lv[l-1].g_nd[2*p+1].k),
+            .ia(g_lv[l-1].g_nd[2*p].ix), .ib(g_lv[l-1].g_nd[2*p+1].ix), .k(k), .ix(ix));
+        end
+      end
+    end
+  endgenerate
+  reg [IW-1:0] best_q;
+  always @(posedge clk) if (en) best_q <= g_lv[IW-1].g_nd[0].ix;
 
   // ---------------------------------------------------------------- border, word packing
   wire       border = (xo < RX) || (xo >= wmr) || (yo < RY) || (yo >= hmr);

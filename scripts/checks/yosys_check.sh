@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Fast synthesizability check of the PU RTL with Yosys, every architecture (seconds, not a full
+# synthesis; scripts/synth_report.sh does that): elaboration, processes, memory inference,
+# `check -assert` (no combinational loops, no multiple drivers, no undriven wires).
+# The memory-based architectures must infer exactly two memories (left and right line buffer).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+src="rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cand.v rtl/pu/pu_cmp_node.v"
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+fail=0
+for a in 1 2 3 4 5; do
+  if ! yosys -q -l "$log.$a" -p "read_verilog rtl/pu/arch/pu_arch$a.v $src; hierarchy -check -top pu_arch$a; \
+      proc; flatten; opt -fast; memory -nomap; check -assert; tee -o $log.$a.stat stat" > /dev/null; then
+    echo "yosys_check: arch $a FAILED" >&2
+    cat "$log.$a" >&2
+    fail=1
+    continue
+  fi
+  mems=$(awk '$1 == "$mem_v2" {print $2}' "$log.$a.stat" | tail -1)
+  want=2
+  [ "$a" = 1 ] && want=0
+  if [ "${mems:-0}" != "$want" ]; then
+    echo "yosys_check: arch $a infers ${mems:-0} memories, expected $want" >&2
+    fail=1
+  fi
+done
+rm -f "$log".*
+[ $fail = 0 ] || exit 1
+echo "yosys_check: clean (arch 1..5)"

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Resource report of the five PU architectures (issue 3 §7): Debian's Yosys 0.23, generic LUT4 flow,
+# memories kept as memories. Writes docs/resources.md. Not part of CI (minutes per architecture).
+#
+#   scripts/synth_report.sh [arch ...]      default: 1 2 3 4 5
+#   ABC_FAST_ARCHS="5" (default): architectures mapped with `abc -fast -lut 4` instead of `abc -lut 4`
+#   SYNTH_OUT=dir (default build-synth/): logs and per-arch statistics
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$PWD
+ARCHS=("$@")
+[ ${#ARCHS[@]} -gt 0 ] || ARCHS=(1 2 3 4 5)
+ABC_FAST_ARCHS=${ABC_FAST_ARCHS:-5}
+OUT=${SYNTH_OUT:-$ROOT/build-synth}
+mkdir -p "$OUT"
+SRC="rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cand.v rtl/pu/pu_cmp_node.v"
+
+for a in "${ARCHS[@]}"; do
+  fast=""
+  for f in $ABC_FAST_ARCHS; do [ "$f" = "$a" ] && fast="-fast"; done
+  sed -e "s|{SOURCES}|rtl/pu/arch/pu_arch$a.v $SRC|" -e "s|{TOP}|pu_arch$a|" -e "s|{ABC_FAST}|$fast|" \
+      -e "s|{STAT}|$OUT/arch$a.stat|" -e "s|{LTP}|$OUT/arch$a.ltp|" -e "s|{MEM}|$OUT/arch$a.mem|" scripts/yosys/synth_lut4.ys > "$OUT/arch$a.ys"
+  echo "== arch $a (abc $fast -lut 4)" >&2
+  t0=$(date +%s.%N)
+  yosys -q -l "$OUT/arch$a.log" -s "$OUT/arch$a.ys" > /dev/null
+  t1=$(date +%s.%N)
+  echo "$t0 $t1" | awk '{printf "%.1f\n", $2 - $1}' > "$OUT/arch$a.time"
+  echo "abc $fast -lut 4" > "$OUT/arch$a.flow"
+  echo "   $(cat "$OUT/arch$a.time") s" >&2
+done
+
+python3 scripts/yosys/resources_md.py "$OUT" > docs/resources.md
+echo "wrote docs/resources.md" >&2
