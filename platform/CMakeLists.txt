@@ -3,6 +3,8 @@ add_executable(stereovp
   main.cpp
   cmd_scene.cpp
   cmd_match.cpp
+  cmd_contention.cpp
 )
 target_link_libraries(stereovp PRIVATE stereovp_golden CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(stereovp PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(stereovp PRIVATE stereovp_traffic)  # contention study (issue 4)

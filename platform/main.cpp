@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "stereovp 0.1.0");
   stereovp::cli::add_scene_command(app);
   stereovp::cli::add_match_command(app);
+  stereovp::cli::add_contention_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
