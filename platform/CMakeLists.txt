@@ -8,3 +8,4 @@ add_executable(stereovp
 target_link_libraries(stereovp PRIVATE stereovp_golden CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(stereovp PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp PRIVATE stereovp_traffic)  # contention study (issue 4)
+target_link_libraries(stereovp PRIVATE stereovp_pu_rtl)  # match --impl rtl (issue 3)

@@ -16,6 +16,7 @@
 #include "golden/evaluator.h"
 #include "golden/image_io.h"
 #include "golden/matcher.h"
+#include "pu/pu_rtl_direct.h"
 
 namespace stereovp::cli {
 
@@ -28,6 +29,8 @@ struct MatchOptions {
   std::optional<double> gt_scale;
   double bad_threshold = 1.0;
   bool json = false;
+  std::string impl = "golden";          // golden | rtl (the Verilated PU, issue 3)
+  std::optional<uint64_t> stall_seed;   // rtl only: random empty/full stalls
 };
 
 golden::MatchParams resolve_params(const MatchOptions& o, std::string& label) {
@@ -103,6 +106,10 @@ void add_match_command(CLI::App& app) {
   cmd->add_option("--mask-dir", o->mask_dir, "Directory with nonocc.png / all.png / disc.png");
   cmd->add_option("--bad-threshold", o->bad_threshold, "Bad-pixel threshold t in pixels")->capture_default_str();
   cmd->add_flag("--json", o->json, "Print the evaluation as JSON");
+  cmd->add_option("--impl", o->impl, "Disparity core: golden (C++ matcher) or rtl (Verilated PU, needs --arch)")
+      ->check(CLI::IsMember({"golden", "rtl"}))
+      ->capture_default_str();
+  cmd->add_option("--stall-seed", o->stall_seed, "With --impl rtl: inject random input-empty/output-full stalls");
   cmd->callback([o] {
     std::string label;
     const golden::MatchParams params = resolve_params(*o, label);
@@ -118,6 +125,15 @@ void add_match_command(CLI::App& app) {
       throw InputError("image " + std::to_string(left.cols) + "x" + std::to_string(left.rows) +
                        " is smaller than the " + std::to_string(params.window) + "x" + std::to_string(params.window) +
                        " window");
+    if (o->impl == "rtl") {
+      if (!o->arch) throw InputError("--impl rtl needs --arch N (the RTL implements the five architectures)");
+      if (left.cols > pu::kPuMaxWidth)
+        throw InputError("image width " + std::to_string(left.cols) + " exceeds the RTL's MAX_WIDTH " +
+                         std::to_string(pu::kPuMaxWidth));
+      if (left.rows > 65535) throw InputError("image height " + std::to_string(left.rows) + " exceeds 65535");
+    } else if (o->stall_seed) {
+      throw InputError("--stall-seed needs --impl rtl");
+    }
     std::optional<golden::GroundTruth> gt;
     std::optional<golden::Masks> masks;
     if (!o->gt.empty()) {
@@ -134,15 +150,24 @@ void add_match_command(CLI::App& app) {
 
     cv::Mat disparity(left.size(), CV_8UC1);
     const auto t0 = std::chrono::steady_clock::now();
-    golden::match(left.data, right.data, left.cols, left.rows, static_cast<std::ptrdiff_t>(left.step), params,
-                  disparity.data, static_cast<std::ptrdiff_t>(disparity.step));
+    std::optional<pu::RtlFrameResult> rtl;
+    if (o->impl == "rtl") {
+      rtl = pu::run_frame(*o->arch, left, right, params.threshold, o->stall_seed);
+      disparity = rtl->disparity;
+    } else {
+      golden::match(left.data, right.data, left.cols, left.rows, static_cast<std::ptrdiff_t>(left.step), params,
+                    disparity.data, static_cast<std::ptrdiff_t>(disparity.step));
+    }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
     golden::write_image(o->out, disparity);
     if (!o->display.empty()) golden::write_image(o->display, display_image(disparity, params.range));
     if (!o->json)
-      std::printf("matched %dx%d, %s, T=%d: golden %.2f ms -> %s\n", left.cols, left.rows, label.c_str(),
-                  params.threshold, ms, o->out.c_str());
+      std::printf("matched %dx%d, %s, T=%d: %s %.2f ms -> %s\n", left.cols, left.rows, label.c_str(),
+                  params.threshold, o->impl.c_str(), ms, o->out.c_str());
+    if (rtl && !o->json)
+      std::printf("rtl: cycles %llu, stall cycles %llu\n", static_cast<unsigned long long>(rtl->cycles),
+                  static_cast<unsigned long long>(rtl->stall_cycles));
     if (gt) print_evaluation(golden::evaluate(disparity, *gt, *masks, o->bad_threshold), o->json);
   });
 }
