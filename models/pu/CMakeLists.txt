@@ -9,3 +9,9 @@ if(STEREOVP_PU_TRACE)
 endif()
 # Verilator's runtime headers are not warning-clean under -Wextra.
 target_include_directories(stereovp_pu_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+
+# The fast core: the golden matcher behind the RTL's pins (same control, same timing).
+add_library(stereovp_pu_model STATIC pu_model_core.cpp)
+target_include_directories(stereovp_pu_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(stereovp_pu_model PUBLIC stereovp_pu_rtl stereovp_golden)
+target_compile_options(stereovp_pu_model PRIVATE ${STEREOVP_WARNINGS})

@@ -1,0 +1,47 @@
+#pragma once
+// The processing unit's fast core: the golden matcher behind the same pins as the Verilated RTL.
+// The control of rtl/pu/stereo_pu.v (start/busy/done, the global step enable, rinc/winc, word
+// packing, the pipeline lead of r*W + r + 4 steps, the stall counter) is re-stated here register
+// for register, and the datapath is golden::PixelStreamMatcher: each output pixel is taken from
+// it at the step the RTL packs it, when the pixel (x + r, y + r) it depends on has always been
+// consumed. So for any pattern of empty/full inputs, the pins -- and hence timing, stalls and
+// images -- are identical to the RTL's (tests/pu/test_pu_model_core.cpp checks that cycle by
+// cycle), at a fraction of the cost.
+#include <memory>
+
+#include "golden/pixel_stream_matcher.h"
+#include "pu/pu_rtl_direct.h"
+
+namespace stereovp::pu {
+
+class PuModelCore final : public PuCore {
+ public:
+  explicit PuModelCore(int arch);  // throws std::invalid_argument outside 1..5
+
+  void set_inputs(const PuInputs& in) override { in_ = in; }
+  PuOutputs outputs() const override;
+  void clock() override;
+  int arch() const override { return arch_; }
+  bool open_trace(const std::string&) override { return false; }  // nothing to trace: no RTL
+
+ private:
+  bool busy() const { return stepping_ || pend_; }
+  bool enable() const;
+  int arch_, window_, range_, r_;
+  PuInputs in_;
+  // The RTL's registers.
+  bool stepping_ = false, pend_ = false, done_ = false, in_act_ = false, out_act_ = false;
+  uint32_t frames_ = 0, stalls_ = 0;
+  int wm1_ = 0, wmr_ = 0, hm1_ = 0, hmr_ = 0, threshold_ = 0;
+  int xi_ = 0, yi_ = 0, xo_ = 0, yo_ = 0;
+  int64_t lead_ = 0;
+  uint32_t acc_ = 0, wdata_ = 0;
+  int width_ = 0, height_ = 0;
+  std::unique_ptr<golden::PixelStreamMatcher> matcher_;
+  int matcher_width_ = -1, matcher_height_ = -1, matcher_threshold_ = -1;
+};
+
+// make_pu_core() for either implementation: "rtl" (Verilated) or "model" (this class).
+std::unique_ptr<PuCore> make_pu_core(int arch, const std::string& core);
+
+}  // namespace stereovp::pu

@@ -1,0 +1,1 @@
+stereovp_add_test(test_pu_model_core SOURCES test_pu_model_core.cpp LIBS stereovp_pu_model LABELS pu)
