@@ -10,9 +10,14 @@ namespace stereovp::vga {
 void VgaModule::validate(const VgaModuleConfig& c) {
   if (c.wake_lines < 1 || c.wake_lines > VgaTiming::kVTotal)
     throw InputError("vga: wake_lines = " + std::to_string(c.wake_lines) + " out of range (1..525)");
-  if (c.lookahead_lines < c.wake_lines)
-    throw InputError("vga: lookahead_lines = " + std::to_string(c.lookahead_lines) +
-                     " must be >= wake_lines = " + std::to_string(c.wake_lines));
+  // Between two wake-ups the horizon stays put while time moves on by wake_lines; and whoever asks
+  // the FIFO when the next read comes (the controller's idle jump when the FIFO is full) may have
+  // to look across a whole vertical blanking (45 lines) to the next frame's first line.
+  const unsigned min_ahead = c.wake_lines + kMinLookaheadBeyondWake;
+  if (c.lookahead_lines < min_ahead)
+    throw InputError("vga: lookahead_lines = " + std::to_string(c.lookahead_lines) + " must be >= wake_lines + " +
+                     std::to_string(kMinLookaheadBeyondWake) + " = " + std::to_string(min_ahead) +
+                     " (the next read can lie a whole vertical blanking ahead)");
 }
 
 VgaModule::VgaModule(sc_core::sc_module_name name, const VgaModuleConfig& cfg)

@@ -24,12 +24,14 @@ namespace stereovp::vga {
 struct VgaModuleConfig {
   ScanoutConfig scanout;
   unsigned wake_lines = 15;        // 1..525
-  unsigned lookahead_lines = 525;  // >= wake_lines: how far the schedule is declared ahead of now
+  unsigned lookahead_lines = 525;  // how far the schedule is declared ahead of now (>= wake_lines + 46)
   bool flush = true;
 };
 
 class VgaModule : public sc_core::sc_module {
  public:
+  // The vertical blanking (45 lines) plus one line: the next read may lie that far ahead.
+  static constexpr unsigned kMinLookaheadBeyondWake = VgaTiming::kVTotal - VgaTiming::kVActive + 1;
   SC_HAS_PROCESS(VgaModule);
   // Throws InputError on a bad configuration (that of the scanout included).
   VgaModule(sc_core::sc_module_name name, const VgaModuleConfig& cfg);

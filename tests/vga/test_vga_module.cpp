@@ -72,7 +72,9 @@ TEST(VgaModule, BadWrapperConfigurationIsAnInputError) {
   c.wake_lines = 20;
   c.lookahead_lines = 10;
   EXPECT_THROW(VgaModule::validate(c), stereovp::InputError);
-  c.lookahead_lines = 40;
+  c.lookahead_lines = 20 + 45;  // a vertical blanking beyond the wake period is not enough...
+  EXPECT_THROW(VgaModule::validate(c), stereovp::InputError);
+  c.lookahead_lines = 20 + 46;  // ...it must reach the line after it
   EXPECT_NO_THROW(VgaModule::validate(c));
 }
 
