@@ -4,6 +4,7 @@
 // (clock cycles per wall-clock second, best of a few frames). Prints figures; asserts nothing.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -23,15 +24,19 @@ int main(int argc, char** argv) {
   const cv::Mat l = golden::camera_gray(scene.left), r = golden::camera_gray(scene.right);
   const int w = l.cols, h = l.rows;
   std::printf("Verilated PU, %dx%d built-in scene, T = 10, %d frame(s) per arch, single thread\n", w, h, frames);
-  std::printf("%-5s %-12s %10s %9s %8s %9s %12s %10s %s\n", "arch", "config", "cycles", "latency", "fps@10M",
-              "MPDS@10M", "Mcycles/s", "s/frame", "golden");
+  std::printf("(Mcyc/s: per wall-clock second; Mcyc/cpu-s: per second of this process' CPU time, which is\n"
+              " the better figure on a loaded machine)\n");
+  std::printf("%-5s %-18s %8s %8s %8s %9s %8s %11s %8s %s\n", "arch", "config", "cycles", "latency", "fps@10M",
+              "MPDS@10M", "Mcyc/s", "Mcyc/cpu-s", "s/frame", "vs golden");
   for (int arch = 1; arch <= 5; ++arch) {
     const auto& spec = golden::arch_spec(arch);
-    double best = 1e30;
+    double best = 1e30, best_cpu = 1e30;
     pu::RtlFrameResult res;
     for (int i = 0; i < frames; ++i) {
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       res = pu::run_frame(arch, l, r, 10);
+      best_cpu = std::min(best_cpu, double(std::clock() - c0) / CLOCKS_PER_SEC);
       best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     cv::Mat want(h, w, CV_8UC1);
@@ -44,9 +49,9 @@ int main(int argc, char** argv) {
     const std::string cfg = std::to_string(spec.window) + "x" + std::to_string(spec.window) + "/" +
                             std::to_string(spec.range) + (spec.data_reuse ? " reuse" : "") +
                             (spec.primary_line_buffer == golden::LineBuffer::Registers ? " REG" : " MEM");
-    std::printf("%-5d %-12s %10llu %9d %8.2f %9.1f %12.3f %10.3f %s\n", arch, cfg.c_str(),
+    std::printf("%-5d %-18s %8llu %8d %8.2f %9.1f %8.3f %11.3f %8.3f %s\n", arch, cfg.c_str(),
                 static_cast<unsigned long long>(res.cycles), pu::pu_latency(arch, w), fps, mpds, cyc / best / 1e6,
-                best, same ? "bit-exact" : "MISMATCH");
+                cyc / best_cpu / 1e6, best, same ? "bit-exact" : "MISMATCH");
   }
   return 0;
 }

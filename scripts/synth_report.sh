@@ -13,7 +13,7 @@ ARCHS=("$@")
 ABC_FAST_ARCHS=${ABC_FAST_ARCHS:-5}
 OUT=${SYNTH_OUT:-$ROOT/build-synth}
 mkdir -p "$OUT"
-SRC="rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cand.v rtl/pu/pu_cmp_node.v"
+SRC="rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cmp_node.v"
 
 for a in "${ARCHS[@]}"; do
   fast=""

@@ -6,7 +6,6 @@ option(STEREOVP_PU_TRACE "Verilate the PU with VCD tracing support" OFF)
 set(STEREOVP_PU_RTL
   ${CMAKE_CURRENT_SOURCE_DIR}/stereo_pu.v
   ${CMAKE_CURRENT_SOURCE_DIR}/pu_linebuf.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/pu_cand.v
   ${CMAKE_CURRENT_SOURCE_DIR}/pu_cmp_node.v
 )
 set(STEREOVP_PU_RTL ${STEREOVP_PU_RTL} PARENT_SCOPE)

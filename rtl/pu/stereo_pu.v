@@ -106,25 +106,98 @@ module stereo_pu #(
     .word(r_rdata), .push(r_rinc), .bsel(xi[1:0]), .col(col_r));
 
   // ---------------------------------------------------------------- secondary line buffers
-  // Register windows shifted one column per step; the newest column is the highest.
-  reg [8*WIN*WIN-1:0] win_l;
-  reg [8*WIN*NRC-1:0] win_r;
-  reg [XW-1:0]        x1, x2;   // image column of col_* / of the windows' newest column
+  // Register windows shifted one column per step (thesis Fig. 3.13): g_wl[c].g_r[i].pv is row i of
+  // left-window column c, c = WIN-1 the newest; g_wr likewise with NRC columns. Every window pixel
+  // is its own 8-bit register (cheap to evaluate in Verilator, and what the thesis draws).
+  reg [XW-1:0] x1, x2;   // image column of col_* / of the windows' newest column
   always @(posedge clk) if (en) begin
-    win_l <= {col_l, win_l[8*WIN*WIN-1:8*WIN]};
-    win_r <= {col_r, win_r[8*WIN*NRC-1:8*WIN]};
-    x1    <= xi;
-    x2    <= x1;
+    x1 <= xi;
+    x2 <= x1;
   end
+  genvar c, i, d, j, l, p;
+  generate
+    for (c = 0; c < WIN; c = c + 1) begin : g_wl
+      for (i = 0; i < WIN; i = i + 1) begin : g_r
+        /* verilator lint_off UNUSEDSIGNAL */  // REUSE = 1 reads only the newest columns
+        reg [7:0] pv;
+        /* verilator lint_on UNUSEDSIGNAL */
+        if (c == WIN - 1) begin : g_in
+          always @(posedge clk) if (en) pv <= col_l[8*i +: 8];
+        end else begin : g_sh
+          always @(posedge clk) if (en) pv <= g_wl[c+1].g_r[i].pv;
+        end
+      end
+    end
+    for (c = 0; c < NRC; c = c + 1) begin : g_wr
+      for (i = 0; i < WIN; i = i + 1) begin : g_r
+        /* verilator lint_off UNUSEDSIGNAL */  // REUSE = 1 reads only the newest columns
+        reg [7:0] pv;
+        /* verilator lint_on UNUSEDSIGNAL */
+        if (c == NRC - 1) begin : g_in
+          always @(posedge clk) if (en) pv <= col_r[8*i +: 8];
+        end else begin : g_sh
+          always @(posedge clk) if (en) pv <= g_wr[c+1].g_r[i].pv;
+        end
+      end
+    end
+  endgenerate
 
   // ---------------------------------------------------------------- candidates
-  genvar d, l, p;
+  // One block per disparity d: the abs-diff array over the WIN x WIN window, the SAD adder tree
+  // (down each column, then across the column sums) and the similarity counter (diff < T),
+  // registered as one comparison key  {invalid, SAD, WIN*WIN - SIM}: the smallest key is the
+  // smallest SAD, then the largest SIM; invalid candidates (d > xc - r, the right window would
+  // leave the image) carry the top bit and never win.
+  //   REUSE = 0: WIN*WIN subtractors per d (thesis Fig. 4.10).
+  //   REUSE = 1: only the newest column is subtracted; column j's difference (and its diff < T flag)
+  //              is column j+1's from the previous step, held in registers: eq. 3.14
+  //              (D10 <= D20; D00 <= D10), Fig. 4.11.
+  // Window column j of candidate d pairs left column j with right column DMAX-1-d+j.
+  localparam [SIMW-1:0] NWS = WIN * WIN;
   generate
     for (d = 0; d < DMAX; d = d + 1) begin : g_cand
-      wire [KW-1:0] key;
-      pu_cand #(.WIN(WIN), .D_IDX(d), .REUSE(REUSE), .XW(XW), .SADW(SADW), .SIMW(SIMW), .KW(KW)) u_cand (
-        .clk(clk), .en(en), .lw(win_l), .rw(win_r[8*WIN*(DMAX-1-d) +: 8*WIN*WIN]),
-        .t(t_q), .xn(x2), .key(key));
+      localparam [XW-1:0] XMIN = d + 2 * R;   // valid while x2 >= d + 2r  (d <= xc - r)
+      for (j = 0; j < WIN; j = j + 1) begin : g_col
+        for (i = 0; i < WIN; i = i + 1) begin : g_px
+          wire [7:0]      dd;   // |L - R|
+          wire            lt;   // dd < T
+          wire [SADW-1:0] ps;   // column partial sums (rows 0..i)
+          wire [SIMW-1:0] pc;
+          if (REUSE == 0 || j == WIN - 1) begin : g_sub
+            wire [7:0] a = g_wl[j].g_r[i].pv;
+            wire [7:0] b = g_wr[DMAX-1-d+j].g_r[i].pv;
+            assign dd = (a > b) ? a - b : b - a;
+            assign lt = dd < t_q;
+          end else begin : g_reuse
+            reg [7:0] dq;
+            reg       lq;
+            always @(posedge clk) if (en) begin
+              dq <= g_col[j+1].g_px[i].dd;
+              lq <= g_col[j+1].g_px[i].lt;
+            end
+            assign dd = dq;
+            assign lt = lq;
+          end
+          if (i == 0) begin : g_top
+            assign ps = {{(SADW-8){1'b0}}, dd};
+            assign pc = {{(SIMW-1){1'b0}}, lt};
+          end else begin : g_acc
+            assign ps = g_col[j].g_px[i-1].ps + {{(SADW-8){1'b0}}, dd};
+            assign pc = g_col[j].g_px[i-1].pc + {{(SIMW-1){1'b0}}, lt};
+          end
+        end
+        wire [SADW-1:0] ts;     // window partial sums (columns 0..j)
+        wire [SIMW-1:0] tc;
+        if (j == 0) begin : g_first
+          assign ts = g_px[WIN-1].ps;
+          assign tc = g_px[WIN-1].pc;
+        end else begin : g_next
+          assign ts = g_col[j-1].ts + g_px[WIN-1].ps;
+          assign tc = g_col[j-1].tc + g_px[WIN-1].pc;
+        end
+      end
+      reg [KW-1:0] key;
+      always @(posedge clk) if (en) key <= {x2 < XMIN, g_col[WIN-1].ts, NWS - g_col[WIN-1].tc};
     end
   endgenerate
 

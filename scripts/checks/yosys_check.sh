@@ -5,7 +5,7 @@
 # The memory-based architectures must infer exactly two memories (left and right line buffer).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-src="rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cand.v rtl/pu/pu_cmp_node.v"
+src="rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cmp_node.v"
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 fail=0
