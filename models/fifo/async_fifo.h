@@ -92,6 +92,14 @@ class AsyncFifo {
   // Requests of the attached side evaluated so far (accepted + refused).
   std::uint64_t attached_requests(Side s) const { return ext_[s].seq; }
 
+  // For a model that drives the attached side itself (the processing unit: three FIFOs coupled
+  // through one core) and evaluates the flags it sees without re-entering the FIFO:
+  // accepted accesses of side s at times < t (no evaluation is triggered), the n-th word written
+  // (0-based, valid while it is in the FIFO), and the time of the direct side's last access.
+  std::uint64_t count_before(Side s, ps_t t) const { return log_[s].count_lt(t); }
+  std::uint32_t word(std::uint64_t n) const { return mem_[n % cfg_.depth]; }
+  ps_t last_direct_ps(Side s) const { return last_direct_ps_[s]; }
+
  private:
   struct Log {
     std::deque<ps_t> t;

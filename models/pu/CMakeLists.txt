@@ -15,3 +15,9 @@ add_library(stereovp_pu_model STATIC pu_model_core.cpp)
 target_include_directories(stereovp_pu_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(stereovp_pu_model PUBLIC stereovp_pu_rtl stereovp_golden)
 target_compile_options(stereovp_pu_model PRIVATE ${STEREOVP_WARNINGS})
+
+# The PU on its three async FIFOs (lazily clocked by the FIFOs' demand; no SystemC).
+add_library(stereovp_pu_fifo STATIC pu_fifo_driver.cpp)
+target_include_directories(stereovp_pu_fifo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(stereovp_pu_fifo PUBLIC stereovp_pu_model stereovp_fifo)
+target_compile_options(stereovp_pu_fifo PRIVATE ${STEREOVP_WARNINGS})

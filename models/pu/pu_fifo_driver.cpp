@@ -1,0 +1,156 @@
+#include "pu/pu_fifo_driver.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "pu/pu_model_core.h"
+
+namespace stereovp::pu {
+
+using mem::AsyncFifo;
+using mem::ps_t;
+
+// The PU's side of one FIFO, as the FIFO sees it: the accesses the driver has logged, handed out
+// in order; more are simulated on demand.
+class PuFifoDriver::Side : public mem::SideSchedule {
+ public:
+  Side(PuFifoDriver& d, const char* name) : d_(d), name_(name) {}
+  std::uint64_t next_request(std::uint64_t e) override {
+    if (q_.empty()) d_.advance();
+    if (q_.empty()) return d_.frame_limit_ && d_.started_ >= d_.frame_limit_ && !d_.running_ ? mem::kNever
+                                                                                              : mem::kNotYetKnown;
+    if (q_.front().edge < e) throw std::logic_error(std::string("PU driver: ") + name_ + " access went backwards");
+    return q_.front().edge;
+  }
+  std::uint64_t horizon() const override { return d_.next_edge_ ? d_.next_edge_ - 1 : 0; }
+  std::uint32_t data(std::uint64_t) override { return q_.empty() ? 0 : q_.front().word; }
+  void outcome(std::uint64_t, std::uint64_t edge, bool accepted, std::uint32_t word) override {
+    // The driver computed the same flag as the FIFO: a refusal or another word means the two
+    // views of the FIFO diverged -- a modelling bug, never a silent loss.
+    if (q_.empty() || q_.front().edge != edge || !accepted)
+      throw std::logic_error(std::string("PU driver: ") + name_ + " access at edge " + std::to_string(edge) +
+                             (accepted ? " was not logged" : " was refused by the FIFO"));
+    if (q_.front().is_read && word != q_.front().word)
+      throw std::logic_error(std::string("PU driver: ") + name_ + " read a different word than the FIFO delivered");
+    q_.pop_front();
+  }
+  bool hold() const override { return false; }
+  void log(uint64_t edge, uint32_t word, bool is_read) { q_.push_back({edge, word, is_read}); }
+
+ private:
+  struct Access {
+    uint64_t edge;
+    uint32_t word;
+    bool is_read;
+  };
+  PuFifoDriver& d_;
+  const char* name_;
+  std::deque<Access> q_;
+};
+
+PuFifoDriver::PuFifoDriver(const Config& cfg, AsyncFifo* left, AsyncFifo* right, AsyncFifo* out)
+    : cfg_(cfg), left_(left), right_(right), out_(out), core_(make_pu_core(cfg.arch, cfg.core)) {
+  if (!left || !right || !out) throw std::invalid_argument("PU driver needs three FIFOs");
+  for (AsyncFifo* f : {left, right})
+    if (f->clock(AsyncFifo::kRead).hz != cfg.clk.hz || f->clock(AsyncFifo::kRead).phase_ps != cfg.clk.phase_ps)
+      throw std::invalid_argument("PU driver: input FIFO " + f->config().name + " does not read on the PU clock");
+  if (out->clock(AsyncFifo::kWrite).hz != cfg.clk.hz || out->clock(AsyncFifo::kWrite).phase_ps != cfg.clk.phase_ps)
+    throw std::invalid_argument("PU driver: output FIFO " + out->config().name + " does not write on the PU clock");
+  left_side_ = std::make_unique<Side>(*this, "left input");
+  right_side_ = std::make_unique<Side>(*this, "right input");
+  out_side_ = std::make_unique<Side>(*this, "output");
+  left->attach(AsyncFifo::kRead, left_side_.get());
+  right->attach(AsyncFifo::kRead, right_side_.get());
+  out->attach(AsyncFifo::kWrite, out_side_.get());
+  controller_final_ = [this] {
+    return std::max({left_->last_direct_ps(AsyncFifo::kWrite), right_->last_direct_ps(AsyncFifo::kWrite),
+                     out_->last_direct_ps(AsyncFifo::kRead)});
+  };
+  start_gate_ = [](uint64_t, uint64_t) { return true; };
+  in_.rst = true;  // edges 0 and 1 reset the core
+}
+
+PuFifoDriver::~PuFifoDriver() = default;
+
+// Flags as the core sees them at edge c (the registered flags after edge c-1), in the FIFO's
+// closed form (async_fifo.h): empty iff own reads == writes synchronized, i.e. before t(c-3);
+// full iff own writes - reads before t(c-3) == depth.
+bool PuFifoDriver::empty_at(AsyncFifo* f, uint64_t reads, uint64_t c) const {
+  if (c == 0) return true;
+  const uint64_t w = c >= 3 ? f->count_before(AsyncFifo::kWrite, cfg_.clk.edge(c - 3)) : 0;
+  return reads == w;
+}
+
+bool PuFifoDriver::full_at(AsyncFifo* f, uint64_t writes, uint64_t c) const {
+  if (c == 0) return false;
+  const uint64_t r = c >= 3 ? f->count_before(AsyncFifo::kRead, cfg_.clk.edge(c - 3)) : 0;
+  return writes - r == f->config().depth;
+}
+
+// Edge c needs every controller access before t(c-3): allowed while t(c-3) <= final.
+uint64_t PuFifoDriver::safe_edge_limit() {
+  const ps_t f = controller_final_();
+  // Largest c with edge(c - 3) <= f, plus one.
+  const uint64_t k = cfg_.clk.at_or_after(f + 1);  // first edge strictly after f
+  return k + 3;
+}
+
+void PuFifoDriver::cycle() {
+  const uint64_t c = next_edge_;
+  if (c >= 2) in_.rst = false;
+  if (!in_.rst && !running_ && !start_high_ && (frame_limit_ == 0 || started_ < frame_limit_) &&
+      start_gate_(c, started_)) {
+    in_.start = true;
+    in_.width = uint16_t(cfg_.width);
+    in_.height = uint16_t(cfg_.height);
+    in_.threshold = uint8_t(cfg_.threshold);
+    start_high_ = true;
+    current_ = PuFrameRecord{started_, c, 0, 0};
+  }
+  in_.l_empty = empty_at(left_, l_reads_, c);
+  in_.r_empty = empty_at(right_, r_reads_, c);
+  in_.o_full = full_at(out_, o_writes_, c);
+  in_.l_rdata = in_.l_empty ? 0 : left_->word(l_reads_);
+  in_.r_rdata = in_.r_empty ? 0 : right_->word(r_reads_);
+  core_->set_inputs(in_);
+  const PuOutputs o = core_->outputs();
+  if (o.l_rinc) left_side_->log(c, in_.l_rdata, true), ++l_reads_;
+  if (o.r_rinc) right_side_->log(c, in_.r_rdata, true), ++r_reads_;
+  if (o.o_winc) out_side_->log(c, o.o_wdata, false), ++o_writes_;
+  if (o.busy) ++busy_cycles_;
+  const uint32_t frames_before = o.frame_count;
+  core_->clock();
+  if (start_high_) {  // the core sampled start at this edge
+    in_.start = false;
+    start_high_ = false;
+    running_ = true;
+    ++started_;
+  } else if (running_) {
+    const PuOutputs after = core_->outputs();
+    if (after.frame_count != frames_before) {
+      running_ = false;
+      current_.done_edge = c;
+      current_.stall_cycles = after.stall_count;
+      stall_total_ += after.stall_count;
+      frames_.push_back(current_);
+      if (frame_done_) frame_done_(current_);
+    }
+  }
+  ++next_edge_;
+}
+
+uint64_t PuFifoDriver::advance() {
+  if (in_advance_) return next_edge_;  // a FIFO asked from inside this driver's own cycle
+  in_advance_ = true;
+  const uint64_t limit = safe_edge_limit();
+  while (next_edge_ < limit) cycle();
+  in_advance_ = false;
+  return next_edge_;
+}
+
+bool PuFifoDriver::advance_to(uint64_t e) {
+  advance();
+  return next_edge_ >= e;
+}
+
+}  // namespace stereovp::pu

@@ -1,0 +1,93 @@
+#pragma once
+// The processing unit on its three async FIFOs (left and right input words from the memory
+// controller's read ports, disparity words to its write port), without a SystemC event per cycle.
+//
+// The PU is the lazily evaluated side of each FIFO (attached SideSchedules). Whenever a FIFO
+// needs the PU's accesses up to some time -- the controller asking for its flags -- the driver
+// clocks the core (Verilated RTL or the model core: the same pins) forward cycle by cycle. Each
+// cycle it computes the empty/full flags the core sees with the FIFO's own closed form (the
+// controller side's accesses counted before t(c-3), its own accesses counted exactly), feeds the
+// FWFT head word, and logs the core's rinc/winc; the FIFO then accepts exactly those accesses.
+// It only simulates a PU edge c once every controller access that can influence it -- those
+// before t(c-3) -- is final, so it never has to undo anything.
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fifo/async_fifo.h"
+#include "pu/pu_rtl_direct.h"
+
+namespace stereovp::pu {
+
+struct PuFrameRecord {
+  uint64_t index = 0;
+  uint64_t start_edge = 0, done_edge = 0;  // PU clock edges: start sampled, done first seen
+  uint64_t stall_cycles = 0;                // the core's counter at done
+};
+
+class PuFifoDriver {
+ public:
+  struct Config {
+    int arch = 5;
+    std::string core = "model";  // "rtl" | "model"
+    mem::Clock clk = mem::Clock::mhz(10.0);
+    int width = 640, height = 480, threshold = 10;
+  };
+  // The three FIFOs must have the PU clock on the PU's side; the driver attaches itself.
+  PuFifoDriver(const Config& cfg, mem::AsyncFifo* left, mem::AsyncFifo* right, mem::AsyncFifo* out);
+  ~PuFifoDriver();
+
+  // Time up to which every controller access to the three FIFOs is known (all accesses at
+  // times < final_ps() have been made). Set by the platform; default: the FIFOs' last accesses.
+  void set_controller_final(std::function<mem::ps_t()> f) { controller_final_ = std::move(f); }
+  // Asked at each PU edge while the core is idle: may frame number n start at this edge?
+  // (The platform answers from its frame-buffer bookkeeping.) Default: always.
+  void set_start_gate(std::function<bool(uint64_t edge, uint64_t frame)> g) { start_gate_ = std::move(g); }
+  // Threshold for the frames started from now on (firmware changes it between frames).
+  void set_threshold(int t) { cfg_.threshold = t; }
+  // Called once per finished frame, in the PU's time order.
+  void on_frame_done(std::function<void(const PuFrameRecord&)> f) { frame_done_ = std::move(f); }
+  // Stop starting frames after this many (0 = no limit).
+  void set_frame_limit(uint64_t n) { frame_limit_ = n; }
+
+  // Simulates as far as the controller's progress allows; returns the next unsimulated edge.
+  uint64_t advance();
+  // Simulates up to (excluding) edge `e` if allowed; returns true when it got there.
+  bool advance_to(uint64_t e);
+
+  uint64_t next_edge() const { return next_edge_; }
+  uint64_t frames_done() const { return frames_.size(); }
+  const std::vector<PuFrameRecord>& frames() const { return frames_; }
+  uint64_t busy_cycles() const { return busy_cycles_; }
+  uint64_t stall_cycles() const { return stall_total_; }
+  const Config& config() const { return cfg_; }
+  PuCore& core() { return *core_; }
+
+ private:
+  class Side;
+  void cycle();
+  uint64_t safe_edge_limit();  // first edge that may not be simulated yet
+  bool empty_at(mem::AsyncFifo* f, uint64_t reads, uint64_t c) const;
+  bool full_at(mem::AsyncFifo* f, uint64_t writes, uint64_t c) const;
+
+  Config cfg_;
+  mem::AsyncFifo *left_, *right_, *out_;
+  std::unique_ptr<PuCore> core_;
+  std::unique_ptr<Side> left_side_, right_side_, out_side_;
+  std::function<mem::ps_t()> controller_final_;
+  std::function<bool(uint64_t, uint64_t)> start_gate_;
+  std::function<void(const PuFrameRecord&)> frame_done_;
+  uint64_t frame_limit_ = 0;
+  uint64_t next_edge_ = 0;
+  uint64_t l_reads_ = 0, r_reads_ = 0, o_writes_ = 0;
+  PuInputs in_;
+  bool running_ = false, start_high_ = false, in_advance_ = false;
+  uint64_t started_ = 0, busy_cycles_ = 0, stall_total_ = 0;
+  PuFrameRecord current_;
+  std::vector<PuFrameRecord> frames_;
+};
+
+}  // namespace stereovp::pu
