@@ -23,6 +23,7 @@ struct ContentionOptions {
   std::string policy = "self-initiating", read_stop = "lookahead", json;
   double sram_mhz = 50.0, vga_mhz = 25.175, cam_mhz = 96.0, pu_mhz = 10.0;
   unsigned fifo_depth = 32, frames = 2;
+  double cam_phase = 0.0;
   bool find_min = false;
 };
 
@@ -56,18 +57,31 @@ void run(const ContentionOptions& o) {
   c.pu_mhz = o.pu_mhz;
   c.fifo_depth = o.fifo_depth;
   c.frames = o.frames;
+  c.cam_r_phase = o.cam_phase;
   c.validate();
   nlohmann::json out;
   int status = 0;
   if (o.find_min) {
     const mem::MinClockResult m = mem::find_min_clock(c, 1.0, std::max(1.1, o.sram_mhz), 0.1);
-    if (!m.found) throw InputError("no clean SRAM clock up to 400 MHz for this traffic");
+    for (const auto& [f, lost] : m.trace) out["search"].push_back({{"mhz", f}, {"words_lost", lost}});
+    if (!m.found) {
+      std::printf("no clean SRAM clock up to 400 MHz  [policy %s, read-stop %s]\n", o.policy.c_str(),
+                  o.read_stop.c_str());
+      for (const auto& [f, lost] : m.trace) std::printf("  %.1f MHz: %llu words lost\n", f, (unsigned long long)lost);
+      out["min_clock_mhz"] = nullptr;
+      if (!o.json.empty()) {
+        std::ofstream f(o.json);
+        if (!f) throw InputError("cannot write " + o.json);
+        f << out.dump(2) << "\n";
+      }
+      command_status() = kExitWordsLost;
+      return;
+    }
     std::printf("lowest clean SRAM clock (0.1 MHz steps): %.1f MHz  [policy %s, read-stop %s]\n", m.min_mhz,
                 o.policy.c_str(), o.read_stop.c_str());
     for (const auto& [f, lost] : m.trace) std::printf("  %.1f MHz: %llu words lost\n", f, (unsigned long long)lost);
     c.sram_mhz = m.min_mhz;
     out["min_clock_mhz"] = m.min_mhz;
-    for (const auto& [f, lost] : m.trace) out["search"].push_back({{"mhz", f}, {"words_lost", lost}});
   }
   const mem::ContentionResult r = mem::run_contention(c);
   print_result(r);
@@ -94,6 +108,9 @@ void add_contention_command(CLI::App& app) {
   sub->add_option("--vga-mhz", o->vga_mhz, "VGA pixel clock")->capture_default_str();
   sub->add_option("--cam-mhz", o->cam_mhz, "camera PIXCLK")->capture_default_str();
   sub->add_option("--pu-mhz", o->pu_mhz, "processing-unit clock")->capture_default_str();
+  sub->add_option("--cam-phase", o->cam_phase,
+                  "right camera frame start after the left, in frames (0 = rows coincide: worst case)")
+      ->capture_default_str();
   sub->add_option("--json", o->json, "write figures as JSON");
   sub->add_flag("--find-min-clock", o->find_min,
                 "bisect the lowest SRAM clock with no overflow/underflow (0.1 MHz), then run it");

@@ -14,7 +14,18 @@ constexpr std::size_t kGcThreshold = 1u << 16;
 
 std::uint64_t AsyncFifo::Log::count_lt(ps_t x) const {
   if (x < floor) throw std::logic_error("AsyncFifo: query older than the retained history");
-  return base + static_cast<std::uint64_t>(std::lower_bound(t.begin(), t.end(), x) - t.begin());
+  // Queries are almost always about the last few entries: gallop back from the end, then bisect.
+  const std::size_t n = t.size();
+  if (n == 0 || t[n - 1] < x) return base + n;
+  std::size_t hi = n - 1, step = 1;  // t[hi] >= x
+  while (hi >= step && t[hi - step] >= x) {
+    hi -= step;
+    step <<= 1;
+  }
+  const std::size_t lo = hi >= step ? hi - step : 0;  // t[lo] < x unless lo == 0
+  return base + static_cast<std::uint64_t>(std::lower_bound(t.begin() + static_cast<std::ptrdiff_t>(lo),
+                                                            t.begin() + static_cast<std::ptrdiff_t>(hi), x) -
+                                           t.begin());
 }
 
 void AsyncFifo::Log::gc(ps_t keep_from) {

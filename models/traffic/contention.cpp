@@ -26,7 +26,7 @@ void ContentionConfig::validate() const {
   if (fifo_depth < 4 || fifo_depth > 65536 || (fifo_depth & (fifo_depth - 1)))
     throw InputError("--fifo-depth " + std::to_string(fifo_depth) + " must be a power of two in [4, 65536]");
   if (frames < 1 || frames > 1000) throw InputError("--frames " + std::to_string(frames) + " out of range [1, 1000]");
-  rng(cam_r_phase, 0.0, 1.0, "camera phase");
+  rng(cam_r_phase, 0.0, 1.0, "--cam-phase");
 }
 
 std::uint64_t ContentionResult::total_lost() const {
@@ -50,7 +50,8 @@ nlohmann::json ContentionResult::to_json() const {
                  {"pu_mhz", cfg.pu_mhz},
                  {"vga_mhz", cfg.vga_mhz},
                  {"fifo_depth", cfg.fifo_depth},
-                 {"frames", cfg.frames}};
+                 {"frames", cfg.frames},
+                 {"cam_phase", cfg.cam_r_phase}};
   j["sim_time_s"] = sim_time_s;
   j["wall_s"] = wall_s;
   j["busy_fraction"] = busy_fraction;

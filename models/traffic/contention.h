@@ -20,7 +20,7 @@ struct ContentionConfig {
   double sram_mhz = 50.0, cam_mhz = 96.0, pu_mhz = 10.0, vga_mhz = 25.175;
   unsigned fifo_depth = 32;
   unsigned frames = 2;                 // camera frames simulated (PU and VGA run throughout)
-  double cam_r_phase = 0.37;           // right camera frame start, in frames after the left one
+  double cam_r_phase = 0.0;            // right camera frame start, in frames after the left one (0: worst case)
   double consumer_start_us = 50.0;     // PU and VGA start reading after this (FIFOs pre-filled)
   std::uint32_t vblank_rows = 26;      // D5M Vertical_Blank 0x19 + 1
   double drain_us = 100.0;             // controller keeps running after the producers stop

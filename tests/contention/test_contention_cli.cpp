@@ -1,0 +1,73 @@
+// `stereovp contention` as a user runs it: figures printed, JSON written, exit status 0 when
+// clean, 4 when words were lost, 2 on bad input with one error line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.h"
+
+namespace fs = std::filesystem;
+using stereovp::testing::run_command;
+
+namespace {
+
+const std::string kBin = std::string(STEREOVP_BIN_DIR) + "/stereovp";
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("stereovp_contention_" + name);
+  fs::create_directories(p);
+  return p;
+}
+
+TEST(ContentionCli, CleanRunExitsZeroAndWritesJson) {
+  const fs::path d = scratch("clean");
+  const auto r = run_command(kBin + " contention --frames 1 --json " + (d / "c.json").string(), d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("clean: no word lost"), std::string::npos) << r.out;
+  std::ifstream f(d / "c.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["run"]["words_lost"], 0);
+  EXPECT_EQ(j["run"]["ports"].size(), 6u);
+  EXPECT_TRUE(j["run"]["conserved"].get<bool>());
+}
+
+TEST(ContentionCli, LossIsReportedWithExitStatus4) {
+  const fs::path d = scratch("loss");
+  const auto r = run_command(kBin + " contention --frames 1 --sram-mhz 20", d);
+  EXPECT_EQ(r.status, 4);
+  EXPECT_NE(r.out.find("WORDS LOST"), std::string::npos) << r.out;
+  const auto r2 = run_command(kBin + " contention --frames 1 --read-stop full", d);
+  EXPECT_EQ(r2.status, 4);
+}
+
+TEST(ContentionCli, BadInputIsOneErrorLineAndExit2) {
+  const fs::path d = scratch("bad");
+  for (const char* args : {"--policy naive", "--read-stop never", "--fifo-depth 33", "--sram-mhz 0", "--frames 0"}) {
+    const auto r = run_command(kBin + " contention " + args, d);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find("stereovp: error:"), std::string::npos) << args << ": " << r.err;
+  }
+}
+
+TEST(ContentionCli, FindMinClockFindsALowerCleanClock) {
+  const fs::path d = scratch("min");
+  const auto r = run_command(kBin + " contention --frames 1 --find-min-clock --fifo-depth 128 --json " +
+                                 (d / "m.json").string(), d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f(d / "m.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  const double m = j["min_clock_mhz"].get<double>();
+  EXPECT_GT(m, 5.0);
+  EXPECT_LT(m, 50.0);
+  // The bisection's neighbour 0.1 MHz below lost words, the result itself is clean.
+  bool below_lost = false;
+  for (const auto& s : j["search"])
+    if (std::abs(s["mhz"].get<double>() - (m - 0.1)) < 1e-6) below_lost = s["words_lost"].get<int>() > 0;
+  EXPECT_TRUE(below_lost);
+  EXPECT_EQ(j["run"]["words_lost"], 0);
+}
+
+}  // namespace
