@@ -66,6 +66,9 @@ class AddrGen {
     return a;
   }
   std::uint32_t frame() const { return frame_; }  // frames completed (= number of the frame in progress)
+  bool at_frame_start() const { return line_ == 0 && word_ == 0; }
+  void set_base(std::uint32_t base) { c_.base = base; }  // takes effect from the next address
+  std::uint32_t base() const { return c_.base; }
   std::uint32_t line() const { return line_; }
   std::uint32_t word() const { return word_; }
 

@@ -39,9 +39,22 @@ std::uint64_t Controller::max_words(int p) const {
   return 0;
 }
 
+std::uint64_t Controller::gate_cycle(int p) {
+  const PortHooks& h = hooks_[static_cast<std::size_t>(p)];
+  if (!h.frame_ready || !gen_[p].at_frame_start()) return 0;
+  const ps_t t = h.frame_ready(gen_[p].frame());
+  return t == kNever ? kNever : cfg_.clk.at_or_after(t);
+}
+
+void Controller::frame_base(int p) {
+  const PortHooks& h = hooks_[static_cast<std::size_t>(p)];
+  if (h.base_of_frame && gen_[p].at_frame_start()) gen_[p].set_base(h.base_of_frame(gen_[p].frame()));
+}
+
 bool Controller::has_work(int p, std::uint64_t x) {
   AsyncFifo* f = fifos_[p];
   if (!f || !cfg_.ports[p].enable) return false;
+  if (gate_cycle(p) > x) return false;
   const std::int64_t k = static_cast<std::int64_t>(x);
   const bool rd = is_read_port(p);
   switch (cfg_.policy) {
@@ -63,6 +76,9 @@ bool Controller::has_work(int p, std::uint64_t x) {
 std::uint64_t Controller::earliest_work(int p, std::uint64_t from, std::uint64_t limit) {
   AsyncFifo* f = fifos_[p];
   if (!f || !cfg_.ports[p].enable) return kNever;
+  const std::uint64_t gate = gate_cycle(p);
+  if (gate == kNever || gate >= limit) return kNever;
+  from = std::max(from, gate);
   if (has_work(p, from)) return from;
   const bool rd = is_read_port(p);
   // Without controller activity a port's condition is "the other side's accepted accesses that
@@ -126,8 +142,11 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
     for (;;) {
       std::uint32_t d = 0;
       if (!f->read_edge(e, &d)) throw std::logic_error("memctrl: popped an empty FIFO on " + port_name(p));
+      frame_base(p);
       const std::uint32_t fr = g.frame();
       mem_->write_word(p, g.next(), d, fr, e);
+      if (g.frame() != fr && hooks_[static_cast<std::size_t>(p)].frame_written)
+        hooks_[static_cast<std::size_t>(p)].frame_written(fr, e);
       ++r.words;
       bool cont = r.words < maxw;
       if (cont && cfg_.policy != Policy::kFixedPriority) cont = !f->rempty_after(static_cast<std::int64_t>(e));
@@ -146,7 +165,11 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
         if (!f->write_edge(a, pend.front().data)) ++r.late;
         pend.pop_front();
       }
-      pend.push_back({a + 3, mem_->read_word(p, g.next(), a)});
+      frame_base(p);
+      const std::uint32_t fr = g.frame();
+      const std::uint32_t addr = g.next();
+      pend.push_back({a + 3, mem_->read_word(p, addr, a)});
+      if (hooks_[static_cast<std::size_t>(p)].word_read) hooks_[static_cast<std::size_t>(p)].word_read(addr, fr, a);
       ++r.words;
       bool cont = r.words < maxw;
       if (cont && cfg_.policy != Policy::kFixedPriority) {
@@ -154,6 +177,8 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
         if (cfg_.read_stop == ReadStop::kFull) cont = !f->wfull_after(k);
         else cont = f->wlevel_after(k) + pend.size() < depth_;
       }
+      // A frame the board top has not released yet ends the burst at the frame boundary.
+      if (cont && gate_cycle(p) > a + 1) cont = false;
       if (!cont) break;
       ++a;
     }

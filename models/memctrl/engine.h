@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,20 @@ struct PortStats {
   bool served = false;
 };
 
+// Per-port hooks through which the board top runs its frame buffers (all optional). They are
+// asked only at frame boundaries of the port's address generator, so they cost nothing per word.
+struct PortHooks {
+  // Base word address of frame n (double buffering); asked before the frame's first word.
+  std::function<std::uint32_t(std::uint32_t frame)> base_of_frame;
+  // Earliest time at which the port may start frame n (e.g. a read port waits until its input
+  // frame is complete in SRAM); kNever = not known yet. The port has no work before then.
+  std::function<ps_t(std::uint32_t frame)> frame_ready;
+  // Write port: the last word of frame n was written in controller cycle `cycle`.
+  std::function<void(std::uint32_t frame, std::uint64_t cycle)> frame_written;
+  // Read port: the word at `addr` was read for frame n in controller cycle `cycle`.
+  std::function<void(std::uint32_t addr, std::uint32_t frame, std::uint64_t cycle)> word_read;
+};
+
 class Controller {
  public:
   // fifos[p] may be null (unbound port: visited, nothing to do). The controller-side clock of
@@ -62,6 +77,8 @@ class Controller {
   // Run until the decision cycle reaches cycle_limit. Records bursts if record_bursts.
   void run(std::uint64_t cycle_limit);
 
+  void set_hooks(int port, PortHooks hooks) { hooks_.at(static_cast<std::size_t>(port)) = std::move(hooks); }
+
   std::uint64_t cycle() const { return cycle_; }
   const CtrlConfig& config() const { return cfg_; }
   const std::array<PortStats, kPorts>& port_stats() const { return stats_; }
@@ -74,6 +91,8 @@ class Controller {
 
  private:
   bool has_work(int p, std::uint64_t x);
+  std::uint64_t gate_cycle(int p);  // first cycle the port may start its next frame (0: not gated)
+  void frame_base(int p);
   std::uint64_t earliest_work(int p, std::uint64_t from, std::uint64_t limit);  // kNever if none
   BurstRecord serve(int p, std::uint64_t c, std::uint64_t* next_decision);
   std::uint64_t max_words(int p) const;
@@ -83,6 +102,7 @@ class Controller {
   std::array<AsyncFifo*, kPorts> fifos_;
   MemBackend* mem_;
   std::array<AddrGen, kPorts> gen_;
+  std::array<PortHooks, kPorts> hooks_{};
   std::array<PortStats, kPorts> stats_{};
   unsigned depth_ = 32;
   std::uint64_t cycle_ = 0, busy_ = 0, decisions_ = 0;

@@ -1,5 +1,6 @@
 #include "memctrl/memctrl.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -21,7 +22,7 @@ void MemCtrl::thread() {
       ++waits_;
     }
     if (engine_.cycle() >= end_cycle_) return;
-    engine_.step(end_cycle_);
+    engine_.step(step_limit_ ? std::min(end_cycle_, step_limit_()) : end_cycle_);
   }
 }
 

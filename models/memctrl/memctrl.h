@@ -8,6 +8,7 @@
 // the engine's cycle count for every burst.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <systemc>
@@ -28,6 +29,9 @@ class MemCtrl : public sc_core::sc_module {
 
   // The thread stops deciding at this controller cycle (default: never).
   void set_end_cycle(std::uint64_t c) { end_cycle_ = c; }
+  // Upper bound for each engine step, asked before every step: idle jumps may not pass the
+  // cycle up to which the producers/consumers have declared (or can compute) their accesses.
+  void set_step_limit(std::function<std::uint64_t()> f) { step_limit_ = std::move(f); }
   Controller& engine() { return engine_; }
   std::uint64_t waits() const { return waits_; }
   std::uint64_t transactions() const { return backend_.transactions; }
@@ -63,6 +67,7 @@ class MemCtrl : public sc_core::sc_module {
   Controller engine_;
   bool use_dmi_;
   std::uint64_t end_cycle_ = kNever;
+  std::function<std::uint64_t()> step_limit_;
   std::uint64_t waits_ = 0;
 };
 
