@@ -20,7 +20,12 @@ struct Clock {
 
   // Time of rising edge k.
   ps_t edge(std::uint64_t k) const {
-    return phase_ps + static_cast<ps_t>((static_cast<unsigned __int128>(k) * kPsPerSecond) / hz);
+    // k*1e12/hz without 128-bit division: k = q*hz + r, 1e12 = a*hz + b, so
+    // floor(k*1e12/hz) = q*1e12 + r*a + floor(r*b/hz), every term in 64 bits for hz < 2^32.
+    if (hz >= (1ull << 32))
+      return phase_ps + static_cast<ps_t>((static_cast<unsigned __int128>(k) * kPsPerSecond) / hz);
+    const std::uint64_t q = k / hz, r = k % hz, a = kPsPerSecond / hz, b = kPsPerSecond % hz;
+    return phase_ps + q * kPsPerSecond + r * a + (r * b) / hz;
   }
   // Index of the first edge at or after time t.
   std::uint64_t at_or_after(ps_t t) const {

@@ -2,6 +2,8 @@
 // counters with timestamps, high-water, configuration errors, queued (line-at-a-time) schedules.
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+
 #include "fifo/async_fifo.h"
 #include "fifo/clock.h"
 #include "golden/errors.h"
@@ -16,6 +18,18 @@ AsyncFifo::Config cfg(double wmhz, double rmhz, unsigned depth = 32, ps_t wph = 
   c.wclk = Clock::mhz(wmhz, wph);
   c.rclk = Clock::mhz(rmhz, rph);
   return c;
+}
+
+TEST(Clock, FastEdgeEqualsWideArithmetic) {
+  for (std::uint64_t hz : {1000000ull, 10000000ull, 25175000ull, 30700000ull, 50000001ull, 96000000ull, 999999937ull}) {
+    Clock c;
+    c.hz = hz;
+    c.phase_ps = 17;
+    for (std::uint64_t k : std::initializer_list<std::uint64_t>{0, 1, 12345, hz - 1, hz, hz + 1, 987654321, 123456789012}) {
+      const std::uint64_t wide = 17 + static_cast<std::uint64_t>((static_cast<unsigned __int128>(k) * kPsPerSecond) / hz);
+      EXPECT_EQ(c.edge(k), wide) << hz << " " << k;
+    }
+  }
 }
 
 TEST(Clock, EdgesAreExactAndInvertible) {
