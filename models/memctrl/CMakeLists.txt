@@ -3,7 +3,7 @@
 #   stereovp_memctrl_tlm  the SystemC/TLM-2.0 wrapper (MemCtrl) with its initiator socket
 add_library(stereovp_memctrl STATIC config.cpp engine.cpp reference.cpp)
 target_include_directories(stereovp_memctrl PUBLIC ${PROJECT_SOURCE_DIR}/models)
-target_link_libraries(stereovp_memctrl PUBLIC stereovp_fifo)
+target_link_libraries(stereovp_memctrl PUBLIC stereovp_fifo nlohmann_json::nlohmann_json)
 target_compile_options(stereovp_memctrl PRIVATE ${STEREOVP_WARNINGS})
 
 add_library(stereovp_memctrl_tlm STATIC memctrl.cpp)

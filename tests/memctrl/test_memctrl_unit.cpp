@@ -9,6 +9,7 @@
 #include "golden/errors.h"
 #include "memctrl/array_backend.h"
 #include "memctrl/engine.h"
+#include "memctrl/stats_json.h"
 #include "sram/sram_array.h"
 
 using namespace stereovp::mem;
@@ -149,6 +150,26 @@ TEST(MemctrlUnit, PriorityOrderDecidesSimultaneousRequests) {
   EXPECT_EQ(b[0].port, 1);
   EXPECT_EQ(b[1].port, 0);
   EXPECT_EQ(b[1].start_cycle, b[0].start_cycle + b[0].cycles() + 2);  // IDLE, ARB
+}
+
+TEST(MemctrlUnit, StatsJsonCarriesPortAndFifoFigures) {
+  Rig r;
+  r.cfg.read_stop = ReadStop::kFull;
+  r.bind(4, 50.0, {});
+  std::array<AsyncFifo*, kPorts> f{};
+  f[4] = r.fifo[4].get();
+  Controller c(r.cfg, f, &r.be);
+  c.run(60);
+  const auto j = controller_stats_json(c, 60 / 50e6);
+  ASSERT_EQ(j["ports"].size(), 8u);
+  const auto& p = j["ports"][4];
+  EXPECT_EQ(p["port"], "R0");
+  EXPECT_EQ(p["words"], 35);
+  EXPECT_EQ(p["late_words"], 3);
+  EXPECT_EQ(p["fifo"]["overflow"]["count"], 3);
+  EXPECT_EQ(p["fifo"]["high_water"], 32);
+  EXPECT_FALSE(j["ports"][0]["bound"].get<bool>());
+  EXPECT_GT(j["busy_fraction"].get<double>(), 0.5);
 }
 
 TEST(MemctrlUnit, BadConfigurationsAreInputErrors) {
