@@ -83,10 +83,14 @@ class PuCoreImpl final : public PuCore {
 #ifdef STEREOVP_PU_TRACE
     if (tfp_) tfp_->dump(2 * ticks_ + 1);
 #endif
+    // Back to clk low; the falling edge has no logic, so it is settled by the next set_inputs()
+    // (one eval per half cycle saved) unless a trace wants to see it.
     m_->clk = 0;
-    m_->eval();
 #ifdef STEREOVP_PU_TRACE
-    if (tfp_) tfp_->dump(2 * ticks_ + 2);
+    if (tfp_) {
+      m_->eval();
+      tfp_->dump(2 * ticks_ + 2);
+    }
 #endif
     ++ticks_;
   }

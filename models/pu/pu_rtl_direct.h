@@ -10,6 +10,9 @@
 //
 // Word format (docs/rtl.md): 4 pixels per word, pixel x of a line in byte x mod 4
 // (little-endian), every line starts on a word boundary, padding bytes are zero.
+//
+// This file defines no sc_time_stamp() (Verilator 5 keeps time in the VerilatedContext), so it
+// links unchanged next to SystemC.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -52,7 +55,8 @@ class PuCore {
   // Applies the inputs with clk low and settles the combinational outputs.
   virtual void set_inputs(const PuInputs& in) = 0;
   virtual PuOutputs outputs() const = 0;
-  // One rising clock edge (then clk back low; outputs settled for the current inputs).
+  // One rising clock edge; outputs() then shows the state after it. clk is left low and settled
+  // by the next set_inputs() (the falling edge has no logic).
   virtual void clock() = 0;
   virtual int arch() const = 0;
   // Opt-in VCD tracing; only when the libraries were built with STEREOVP_PU_TRACE=ON.

@@ -26,7 +26,7 @@ foreach(arch 1 2 3 4 5)
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/Vpu_arch${arch}
     ${_pu_trace}
     VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-fatal
-    OPT_FAST -O2
+    OPT_FAST -O3
     OPT_SLOW -O1
   )
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)

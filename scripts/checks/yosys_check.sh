@@ -10,7 +10,9 @@ log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 fail=0
 for a in 1 2 3 4 5; do
-  if ! yosys -q -l "$log.$a" -p "read_verilog rtl/pu/arch/pu_arch$a.v $src; hierarchy -check -top pu_arch$a; \
+  # MAX_WIDTH only sizes the line buffers; a small one keeps the check to seconds.
+  if ! yosys -q -l "$log.$a" -p "read_verilog rtl/pu/arch/pu_arch$a.v $src; \
+      chparam -set MAX_WIDTH ${YOSYS_CHECK_MAX_WIDTH:-64} pu_arch$a; hierarchy -check -top pu_arch$a; \
       proc; flatten; opt -fast; memory -nomap; check -assert; tee -o $log.$a.stat stat" > /dev/null; then
     echo "yosys_check: arch $a FAILED" >&2
     cat "$log.$a" >&2
