@@ -24,6 +24,7 @@ struct ContentionOptions {
   double sram_mhz = 50.0, vga_mhz = 25.175, cam_mhz = 96.0, pu_mhz = 10.0;
   unsigned fifo_depth = 32, frames = 2;
   double cam_phase = 0.0;
+  unsigned max_burst = 0, fp_length = 0;
   bool find_min = false;
 };
 
@@ -58,6 +59,8 @@ void run(const ContentionOptions& o) {
   c.fifo_depth = o.fifo_depth;
   c.frames = o.frames;
   c.cam_r_phase = o.cam_phase;
+  c.max_burst = o.max_burst;
+  c.fp_length = o.fp_length;
   c.validate();
   nlohmann::json out;
   int status = 0;
@@ -111,6 +114,9 @@ void add_contention_command(CLI::App& app) {
   sub->add_option("--cam-phase", o->cam_phase,
                   "right camera frame start after the left, in frames (0 = rows coincide: worst case)")
       ->capture_default_str();
+  sub->add_option("--max-burst", o->max_burst, "request policy: burst limit in words (0 = FIFO depth)")
+      ->capture_default_str();
+  sub->add_option("--fp-length", o->fp_length, "fixed-priority LENGTH in words (0 = depth/2)")->capture_default_str();
   sub->add_option("--json", o->json, "write figures as JSON");
   sub->add_flag("--find-min-clock", o->find_min,
                 "bisect the lowest SRAM clock with no overflow/underflow (0.1 MHz), then run it");

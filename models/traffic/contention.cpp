@@ -25,6 +25,8 @@ void ContentionConfig::validate() const {
   rng(vga_mhz, 1.0, 200.0, "--vga-mhz");
   if (fifo_depth < 4 || fifo_depth > 65536 || (fifo_depth & (fifo_depth - 1)))
     throw InputError("--fifo-depth " + std::to_string(fifo_depth) + " must be a power of two in [4, 65536]");
+  if (max_burst > fifo_depth) throw InputError("--max-burst exceeds --fifo-depth");
+  if (fp_length > fifo_depth) throw InputError("--fp-length exceeds --fifo-depth");
   if (frames < 1 || frames > 1000) throw InputError("--frames " + std::to_string(frames) + " out of range [1, 1000]");
   rng(cam_r_phase, 0.0, 1.0, "--cam-phase");
 }
@@ -51,7 +53,9 @@ nlohmann::json ContentionResult::to_json() const {
                  {"vga_mhz", cfg.vga_mhz},
                  {"fifo_depth", cfg.fifo_depth},
                  {"frames", cfg.frames},
-                 {"cam_phase", cfg.cam_r_phase}};
+                 {"cam_phase", cfg.cam_r_phase},
+                 {"max_burst", cfg.max_burst},
+                 {"fp_length", cfg.fp_length}};
   j["sim_time_s"] = sim_time_s;
   j["wall_s"] = wall_s;
   j["busy_fraction"] = busy_fraction;
@@ -102,6 +106,8 @@ ContentionResult run_contention(const ContentionConfig& cfg) {
   cc.clk = sram;
   cc.policy = cfg.policy;
   cc.read_stop = cfg.read_stop;
+  cc.max_burst = cfg.max_burst;
+  cc.fp_length = cfg.fp_length;
   std::array<AsyncFifo*, kPorts> fifos{};
   std::vector<std::unique_ptr<AsyncFifo>> own;
   std::vector<std::unique_ptr<PatternSchedule>> scheds;

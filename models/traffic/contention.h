@@ -24,6 +24,8 @@ struct ContentionConfig {
   double consumer_start_us = 50.0;     // PU and VGA start reading after this (FIFOs pre-filled)
   std::uint32_t vblank_rows = 26;      // D5M Vertical_Blank 0x19 + 1
   double drain_us = 100.0;             // controller keeps running after the producers stop
+  unsigned max_burst = 0;              // request policy: burst limit (0 = FIFO depth)
+  unsigned fp_length = 0;              // fixed-priority LENGTH (0 = depth/2)
   void validate() const;               // InputError with the option named
 };
 
