@@ -1,8 +1,10 @@
 // stereovp: the command-line front end of the virtual platform.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include <CLI/CLI.hpp>
+#include <systemc>
 
 #include "commands.h"
 #include "golden/errors.h"
@@ -15,18 +17,28 @@ int& command_status() {
 }  // namespace stereovp::cli
 
 namespace {
-// Documented exit statuses (README.md): 0 clean, 2 bad input, 3 internal error.
+// Documented exit statuses (README.md): 0 clean, 1 data lost (run), 2 bad input, 3 internal error.
 constexpr int kExitBadInput = 2;
 constexpr int kExitInternal = 3;
 }  // namespace
 
+// SystemC's own main() would print its banner before anything else; this one silences it and
+// then enters the SystemC kernel the standard way, which calls sc_main().
 int main(int argc, char** argv) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}
+
+extern "C" int sc_main(int argc, char* argv[]) {
+  // sc_stop() is how a run ends; its info message is noise on the console.
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   CLI::App app{"stereovp - SystemC/TLM-2.0 virtual platform of an FPGA stereo depth-map system"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "stereovp 0.1.0");
   stereovp::cli::add_scene_command(app);
   stereovp::cli::add_match_command(app);
   stereovp::cli::add_contention_command(app);
+  stereovp::cli::add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -8,3 +8,8 @@ add_library(stereovp_camera STATIC
 target_include_directories(stereovp_camera PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(stereovp_camera PUBLIC stereovp_golden ${OpenCV_LIBS})
 target_compile_options(stereovp_camera PRIVATE ${STEREOVP_WARNINGS})
+
+# The camera as a SystemC module writing its async FIFO.
+add_library(stereovp_camera_sc STATIC camera_module.cpp)
+target_link_libraries(stereovp_camera_sc PUBLIC stereovp_camera stereovp_fifo stereovp_systemc)
+target_compile_options(stereovp_camera_sc PRIVATE ${STEREOVP_WARNINGS})

@@ -17,7 +17,7 @@ void MemCtrl::thread() {
   for (;;) {
     const ps_t now = static_cast<ps_t>(sc_core::sc_time_stamp().value());  // SC_PS resolution
     const ps_t t0 = clk.edge(engine_.cycle());
-    if (t0 > now) {
+    if (t0 > now + quantum_) {
       wait(sc_core::sc_time(static_cast<double>(t0 - now), sc_core::SC_PS));
       ++waits_;
     }

@@ -32,6 +32,10 @@ class MemCtrl : public sc_core::sc_module {
   // Upper bound for each engine step, asked before every step: idle jumps may not pass the
   // cycle up to which the producers/consumers have declared (or can compute) their accesses.
   void set_step_limit(std::function<std::uint64_t()> f) { step_limit_ = std::move(f); }
+  // Temporal decoupling: the engine may run this far ahead of SystemC time before the thread
+  // waits (default 0: one wait per step). Every producer/consumer must then be declared at least
+  // this far ahead, which the step limit enforces.
+  void set_quantum(ps_t q) { quantum_ = q; }
   Controller& engine() { return engine_; }
   std::uint64_t waits() const { return waits_; }
   std::uint64_t transactions() const { return backend_.transactions; }
@@ -68,6 +72,7 @@ class MemCtrl : public sc_core::sc_module {
   bool use_dmi_;
   std::uint64_t end_cycle_ = kNever;
   std::function<std::uint64_t()> step_limit_;
+  ps_t quantum_ = 0;
   std::uint64_t waits_ = 0;
 };
 

@@ -1,0 +1,102 @@
+#include "camera/camera_module.h"
+
+#include <cmath>
+
+#include "golden/errors.h"
+
+namespace stereovp::camera {
+
+CameraModule::CameraModule(sc_core::sc_module_name name, const Config& cfg, ImageSource& source)
+    : sc_core::sc_module(name), cfg_(cfg), source_(source), sensor_(cfg.sensor) {
+  const double f = pixclk_hz(sensor_.registers(), cfg.sensor.xclkin_hz);
+  (void)f;
+  clk_.hz = static_cast<uint64_t>(std::llround(cfg.pixclk_hz));
+  clk_.phase_ps = cfg.phase_ps;
+  gate_ = [](uint64_t, mem::ps_t) { return Skip::kNone; };
+  SC_THREAD(run);
+}
+
+void CameraModule::attach(mem::AsyncFifo& fifo) {
+  const mem::Clock& w = fifo.clock(mem::AsyncFifo::kWrite);
+  if (w.hz != clk_.hz || w.phase_ps != clk_.phase_ps)
+    throw InputError(std::string(name()) + ": FIFO " + fifo.config().name + " is not written on this camera's PIXCLK");
+  fifo.attach(mem::AsyncFifo::kWrite, &schedule_);
+  fifo_ = &fifo;
+}
+
+mem::ps_t CameraModule::now_ps() const {
+  return static_cast<mem::ps_t>(sc_core::sc_time_stamp().value());  // SC_PS resolution
+}
+
+// Per-frame loss accounting from the FIFO's outcomes (a refused write is a lost word).
+void CameraModule::collect_outcomes() const {
+  auto& res = const_cast<mem::QueuedSchedule&>(schedule_).results;
+  while (!res.empty()) {
+    const auto& r = res.front();
+    while (frame_seq_.size() > 1 && frame_seq_[1].first <= r.seq) frame_seq_.pop_front();
+    if (r.accepted) {
+      ++stats_.words_written;
+    } else {
+      ++stats_.words_lost;
+      const uint64_t f = frame_seq_.empty() ? 0 : frame_seq_.front().second;
+      if (f != last_lossy_frame_) {
+        ++stats_.frames_with_overflow;
+        last_lossy_frame_ = f;
+      }
+    }
+    res.pop_front();
+  }
+}
+
+const CameraStats& CameraModule::stats() const {
+  collect_outcomes();
+  return stats_;
+}
+
+void CameraModule::run() {
+  if (!fifo_) throw std::logic_error(std::string(name()) + ": not attached to a FIFO");
+  auto wait_until = [&](mem::ps_t t) {
+    const mem::ps_t now = now_ps();
+    if (t > now) wait(sc_core::sc_time(static_cast<double>(t - now), sc_core::SC_PS));
+  };
+  uint64_t start = 0;  // PIXCLK edge of the frame's first row
+  GrayLine line;
+  for (uint64_t frame = 0;; ++frame) {
+    const D5mGeometry& g = sensor_.begin_frame();  // geometry writes take effect here
+    frame_start_ = start;
+    ++stats_.frames_started;
+    const int lines = g.height / 2;
+    // No word of a frame comes before its first B/G2 row: the FIFO may look that far already.
+    const uint64_t first_word = CameraInterface::word_edge(start + g.row_pixclks, 0, g.width / 2);
+    schedule_.declare_until(first_word - 1);
+    // Decide at FVAL, once the controller has decided everything before it.
+    const mem::ps_t t_start = clk_.edge(start);
+    wait_until(t_start);
+    while (controller_time_ && controller_time_() < t_start) wait(sc_core::sc_time(1, sc_core::SC_US));
+    const Skip skip = gate_(frame, t_start);
+    if (skip == Skip::kNone) {
+      D5mSensor::check_source_fits(g, cfg_.sensor, source_.size());
+      const cv::Mat& img = source_.frame(frame);
+      frame_seq_.push_back({pushed_, stats_.frames_captured});
+      ++stats_.frames_captured;
+      for (int p = 0; p < lines; ++p) {
+        interface_.convert_line(sensor_, img, p, start, line);
+        for (size_t k = 0; k < line.words.size(); ++k) schedule_.push(line.edges[k], line.words[k]);
+        pushed_ += line.words.size();
+        schedule_.declare_until(line.edges.back());
+        // Stay `lookahead_lines` ahead of simulated time.
+        const uint64_t ahead = line.edges.back() > cfg_.lookahead_lines * 2 * g.row_pixclks
+                                   ? line.edges.back() - cfg_.lookahead_lines * 2 * g.row_pixclks
+                                   : 0;
+        wait_until(clk_.edge(ahead));
+        collect_outcomes();
+      }
+    } else {
+      ++(skip == Skip::kByDesign ? stats_.frames_dropped_by_design : stats_.frames_skipped_disabled);
+    }
+    start += g.frame_pixclks;
+    schedule_.declare_until(start - 1);
+  }
+}
+
+}  // namespace stereovp::camera

@@ -1,0 +1,83 @@
+#pragma once
+// One TRDB-D5M camera with its camera interface, as a SystemC module (thesis Fig 3.1, left).
+// The sensor runs free at its PIXCLK; the interface writes each gray word into its async FIFO at
+// the PIXCLK edge it is formed. Words are declared to the FIFO a line at a time (a QueuedSchedule
+// attached to the FIFO's write side), a couple of lines ahead of simulated time: one SystemC wait
+// per line, never one per pixel or word. Decisions that depend on the rest of the board -- is
+// capture enabled, is a frame buffer free -- are taken at each frame start (FVAL rising), after
+// the memory controller has caught up with that instant.
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <systemc>
+
+#include "camera/camera_interface.h"
+#include "camera/d5m_sensor.h"
+#include "camera/image_source.h"
+#include "fifo/async_fifo.h"
+#include "fifo/schedule.h"
+
+namespace stereovp::camera {
+
+struct CameraStats {
+  uint64_t frames_started = 0;           // FVAL rising edges
+  uint64_t frames_captured = 0;          // frames whose words went to the FIFO
+  uint64_t frames_dropped_by_design = 0; // skipped: no free frame buffer (not data loss)
+  uint64_t frames_skipped_disabled = 0;  // skipped: capture disabled at frame start
+  uint64_t frames_with_overflow = 0;     // captured frames that lost words at the FIFO
+  uint64_t words_written = 0, words_lost = 0;
+};
+
+class CameraModule : public sc_core::sc_module {
+ public:
+  struct Config {
+    SensorOptions sensor;
+    double pixclk_hz = 96e6;     // must equal what the sensor's registers give from XCLKIN
+    mem::ps_t phase_ps = 0;      // time of PIXCLK edge 0 = start of frame 0
+    unsigned lookahead_lines = 2;
+  };
+  SC_HAS_PROCESS(CameraModule);
+  CameraModule(sc_core::sc_module_name name, const Config& cfg, ImageSource& source);
+
+  D5mSensor& sensor() { return sensor_; }
+  // Attach as the write side of the camera's FIFO (its write clock must be this PIXCLK).
+  void attach(mem::AsyncFifo& fifo);
+  // Asked at each frame start: capture frame `frame` (0-based count of frames started)?
+  // Returns false to skip it; `why` says whether by design (no buffer) or because disabled.
+  enum class Skip { kNone, kByDesign, kDisabled };
+  void set_capture_gate(std::function<Skip(uint64_t frame, mem::ps_t t)> g) { gate_ = std::move(g); }
+  // Time up to which the memory controller has decided (the gate waits until it passed t).
+  void set_controller_time(std::function<mem::ps_t()> f) { controller_time_ = std::move(f); }
+  // Edge up to which the FIFO may ask for this camera's words (the controller's step limit).
+  uint64_t horizon_edge() const { return schedule_.horizon(); }
+  const mem::Clock& pixclk() const { return clk_; }
+  const CameraStats& stats() const;
+  const D5mGeometry& geometry() const { return sensor_.frame_geometry(); }
+  // Frame start edge of the frame in progress, and the frame period in PIXCLKs.
+  uint64_t frame_start_edge() const { return frame_start_; }
+
+ private:
+  void run();
+  void collect_outcomes() const;
+  mem::ps_t now_ps() const;
+
+  Config cfg_;
+  ImageSource& source_;
+  D5mSensor sensor_;
+  CameraInterface interface_;
+  mem::Clock clk_;
+  mem::QueuedSchedule schedule_;
+  mem::AsyncFifo* fifo_ = nullptr;
+  std::function<Skip(uint64_t, mem::ps_t)> gate_;
+  std::function<mem::ps_t()> controller_time_;
+  uint64_t frame_start_ = 0;
+  // Which captured frame each pushed word belongs to: (first seq, frame) per captured frame.
+  mutable std::deque<std::pair<uint64_t, uint64_t>> frame_seq_;
+  mutable uint64_t pushed_ = 0, last_lossy_frame_ = ~0ull;
+  mutable CameraStats stats_;
+};
+
+}  // namespace stereovp::camera

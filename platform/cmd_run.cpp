@@ -1,0 +1,104 @@
+// stereovp run: the whole board on image files or the built-in scene.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "board.h"
+#include "commands.h"
+#include "config.h"
+#include "golden/errors.h"
+#include "golden/image_io.h"
+
+namespace stereovp::cli {
+
+namespace {
+
+// Exit status of a run that lost data (README.md, docs/stats.md).
+constexpr int kExitDataLost = 1;
+
+struct RunOptions {
+  std::string config, left, right, out = "out";
+  std::optional<int> arch, frames, threshold;
+  std::optional<std::string> core;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p);
+  f << text << "\n";
+  if (!f) throw InputError("cannot write '" + p.string() + "'");
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Simulate the whole board (cameras, memory controller, PU, VGA)");
+  cmd->add_option("--config", o->config, "JSON configuration file (keys: docs/platform.md)");
+  cmd->add_option("--left", o->left, "Left camera input: image, printf-pattern sequence, directory or video");
+  cmd->add_option("--right", o->right, "Right camera input (same kinds)");
+  cmd->add_option("--arch", o->arch, "Architecture 1..5 (pu.arch)");
+  cmd->add_option("--core", o->core, "Processing-unit core: rtl (Verilated) or model (golden) (pu.core)");
+  cmd->add_option("--frames", o->frames, "Processing-unit frames to run (frames)");
+  cmd->add_option("--threshold", o->threshold, "Similarity threshold T (pu.threshold)");
+  cmd->add_option("--out", o->out, "Output directory (created)")->capture_default_str();
+  cmd->add_option("--set", o->sets, "Configuration override key=value (repeatable)");
+  cmd->add_flag("--quiet", o->quiet, "No summary on stdout");
+  cmd->callback([o] {
+    std::vector<std::string> sets = o->sets;
+    nlohmann::json cfg = platform::resolve_config(o->config, sets);
+    auto put = [&](const std::string& key, const nlohmann::json& v) {
+      platform::set_config_value(cfg, key, v, "--" + key.substr(key.find('.') + 1));
+    };
+    if (!o->left.empty()) put("input.left", o->left);
+    if (!o->right.empty()) put("input.right", o->right);
+    if (o->arch) put("pu.arch", *o->arch);
+    if (o->core) put("pu.core", *o->core);
+    if (o->frames) put("frames", *o->frames);
+    if (o->threshold) put("pu.threshold", *o->threshold);
+    platform::validate_config(cfg);
+
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(o->out, ec);
+    if (!fs::is_directory(o->out)) throw InputError("cannot create output directory '" + o->out + "'");
+    golden::check_writable((fs::path(o->out) / "config.json").string());
+    write_text(fs::path(o->out) / "config.json", cfg.dump(2));
+
+    const platform::BoardResult r =
+        platform::run_board(cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true);
+    for (size_t n = 0; n < r.disparity.size(); ++n) {
+      char name[64];
+      std::snprintf(name, sizeof name, "disparity_%04zu.png", n);
+      golden::write_image((fs::path(o->out) / name).string(), r.disparity[n]);
+    }
+    write_text(fs::path(o->out) / "stats.json", r.stats.dump(2));
+    if (!o->quiet) {
+      const auto& s = r.stats;
+      std::printf("stereovp run: arch %d (%s core), %dx%d, %llu PU frames in %.1f ms simulated, %.2f s wall\n",
+                  s["pu"]["arch"].get<int>(), s["pu"]["core"].get<std::string>().c_str(),
+                  s["image"]["width"].get<int>(), s["image"]["height"].get<int>(),
+                  static_cast<unsigned long long>(s["pu"]["frames"].get<uint64_t>()), s["simulated_s"].get<double>() * 1e3,
+                  s["wall_s"].get<double>());
+      std::printf("  PU %.2f fps simulated, %.1f MPDS; cameras %.2f fps, captured %llu/%llu left, %llu/%llu right\n",
+                  s["pu"]["simulated_fps"].get<double>(), s["pu"]["simulated_mpds"].get<double>(),
+                  s["cameras"]["left"]["fps"].get<double>(),
+                  static_cast<unsigned long long>(s["cameras"]["left"]["frames_captured"].get<uint64_t>()),
+                  static_cast<unsigned long long>(s["cameras"]["left"]["frames_started"].get<uint64_t>()),
+                  static_cast<unsigned long long>(s["cameras"]["right"]["frames_captured"].get<uint64_t>()),
+                  static_cast<unsigned long long>(s["cameras"]["right"]["frames_started"].get<uint64_t>()));
+      std::printf("  %s -> %s\n", r.data_lost ? "DATA LOST" : "no data lost", o->out.c_str());
+    }
+    for (const auto& l : r.losses) std::fprintf(stderr, "stereovp: lost: %s\n", l.c_str());
+    if (r.data_lost) command_status() = kExitDataLost;
+  });
+}
+
+}  // namespace stereovp::cli
