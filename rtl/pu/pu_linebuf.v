@@ -42,16 +42,18 @@ module pu_linebuf #(
       wire [XW-1:0]            wpl_m1 = ((width + {{(XW-2){1'b0}}, 2'd3}) >> 2) - 1'b1;
       /* verilator lint_on UNUSEDSIGNAL */
       always @(posedge clk) if (init) tap_off <= {wpl_m1[OW-6:0], 5'b00000};
+      // All WIN-1 chains in one vector (line k at [32*NWD*(k-1) +: 32*NWD]), shifted together by
+      // one always block: line 1 takes the input word, line k > 1 the tap of line k-1.
+      reg  [32*NWD*(WIN-1)-1:0] chains;        // word j of line k: j+1 pushes old
+      wire [32*(WIN-1)-1:0]     chain_in = {taps[32*(WIN-2)-1:0], word};   // WIN >= 3
+      integer n;
+      always @(posedge clk) if (push) begin
+        for (n = 0; n < WIN - 1; n = n + 1)
+          chains[32*NWD*n +: 32*NWD] <= {chains[32*NWD*n +: 32*(NWD-1)], chain_in[32*n +: 32]};
+      end
       for (k = 1; k < WIN; k = k + 1) begin : g_line
-        reg  [32*NWD-1:0] chain;               // chain[32*j +: 32]: word j+1 pushes old
-        wire [31:0]       chain_in;
-        if (k == 1) begin : g_first
-          assign chain_in = word;
-        end else begin : g_next
-          assign chain_in = taps[32*(k-2) +: 32];
-        end
-        always @(posedge clk) if (push) chain <= {chain[32*NWD-33:0], chain_in};
-        assign taps[32*(k-1) +: 32] = chain[tap_off +: 32];
+        wire [32*NWD-1:0] line = chains[32*NWD*(k-1) +: 32*NWD];
+        assign taps[32*(k-1) +: 32] = line[tap_off +: 32];
       end
       always @(posedge clk) if (en) col_q <= {px, pick(taps, bsel)};
       assign col = col_q;
