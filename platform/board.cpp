@@ -271,9 +271,13 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   // ---------------------------------------------------------------- SRAM layout
   FrameBuffers fb;
   fb.double_buffered = cfg["memory"]["layout"] == "double";
+  // Lines are at least one VGA line (160 words) apart and buffers at least 480 lines long, so the
+  // VGA's fixed 640x480 window never reads past a buffer: narrower or shorter images are shown
+  // at the top left, padded with whatever the padding words hold (zero from power-up).
   const uint32_t wpl = uint32_t((W + 3) / 4);
+  const uint32_t stride = std::max<uint32_t>(wpl, vga::VgaTiming::kWordsPerLine);
   fb.frame_words = wpl * uint32_t(H);
-  const uint32_t S = fb.frame_words;
+  const uint32_t S = stride * std::max<uint32_t>(uint32_t(H), vga::VgaTiming::kVActive);
   const uint32_t total = mem::SramArray::kWords;
   int disp_buffers = 1;
   if (fb.double_buffered) {
@@ -328,8 +332,9 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   cc.read_threshold = cfg["memory"]["request_read_threshold"].get<unsigned>();
   cc.max_burst = cfg["memory"]["burst_length"].get<unsigned>();
   cc.fp_length = cc.max_burst;
-  for (int p = 0; p < mem::kPorts; ++p) cc.ports[size_t(p)] = mem::AddrGenConfig{0, wpl, wpl, uint32_t(H), true};
-  cc.ports[size_t(kVgaPort)] = mem::AddrGenConfig{0, vga::VgaTiming::kWordsPerLine, wpl, vga::VgaTiming::kVActive, true};
+  for (int p = 0; p < mem::kPorts; ++p) cc.ports[size_t(p)] = mem::AddrGenConfig{0, wpl, stride, uint32_t(H), true};
+  cc.ports[size_t(kVgaPort)] =
+      mem::AddrGenConfig{0, vga::VgaTiming::kWordsPerLine, stride, vga::VgaTiming::kVActive, true};
   cc.ports[3].enable = cc.ports[7].enable = false;  // spare ports: unbound without firmware traffic
   std::array<AsyncFifo*, mem::kPorts> ports{&f_cam0, &f_cam1, &f_disp, nullptr, &f_pul, &f_pur, &f_vga, nullptr};
   mem::MemCtrl memctrl("memctrl", cc, ports);
@@ -424,8 +429,10 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     for (int n : pending_dump) {
       if (n >= frames) continue;
       const uint32_t base = fb.disp_base[size_t(n) % fb.disp_base.size()];
-      std::vector<uint32_t> words(fb.frame_words);
-      for (uint32_t i = 0; i < fb.frame_words; ++i) words[i] = sram.array().word(base + i);
+      std::vector<uint32_t> words;
+      words.reserve(fb.frame_words);
+      for (uint32_t y = 0; y < uint32_t(H); ++y)
+        for (uint32_t i = 0; i < wpl; ++i) words.push_back(sram.array().word(base + y * stride + i));
       disparity[size_t(n)] = pu::unpack_words(words, W, H);
       fb.latest_disp = n;
     }
@@ -435,7 +442,9 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   auto limit_from = [&](const Clock& c, uint64_t horizon_edge) -> uint64_t {
     if (horizon_edge == kNever) return kNever;
     const ps_t t = c.edge(horizon_edge + 1);
-    return ctrl.at_or_after(t + 1) - 1;
+    // A few cycles of margin: a decision at cycle x looks at flags up to x + 2.
+    const uint64_t k = ctrl.at_or_after(t + 1);
+    return k > 4 ? k - 4 : 0;
   };
   memctrl.set_step_limit([&]() -> uint64_t {
     dump();
@@ -529,6 +538,8 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   st["vga"] = vgam.scanout().stats().to_json();
   st["vga"]["display_tears"] = display_tears;
   st["memory"] = {{"layout", fb.double_buffered ? "double" : "single"},
+                  {"line_stride_words", stride},
+                  {"buffer_words", S},
                   {"disparity_buffers", fb.disp_base.size()},
                   {"frame_bytes", uint64_t(S) * 4},
                   {"controller_busy_fraction", engine.cycle() ? double(engine.busy_cycles()) / double(engine.cycle()) : 0.0},

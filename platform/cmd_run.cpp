@@ -20,7 +20,7 @@ namespace stereovp::cli {
 namespace {
 
 // Exit status of a run that lost data (README.md, docs/stats.md).
-constexpr int kExitDataLost = 1;
+constexpr int kExitDataLost = 4;  // as stereovp contention
 
 struct RunOptions {
   std::string config, left, right, out = "out";

@@ -17,7 +17,8 @@ int& command_status() {
 }  // namespace stereovp::cli
 
 namespace {
-// Documented exit statuses (README.md): 0 clean, 1 data lost (run), 2 bad input, 3 internal error.
+// Documented exit statuses (README.md): 0 clean, 2 bad input, 3 internal error,
+// 4 data lost (run, contention).
 constexpr int kExitBadInput = 2;
 constexpr int kExitInternal = 3;
 }  // namespace

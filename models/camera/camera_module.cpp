@@ -83,7 +83,12 @@ void CameraModule::run() {
         interface_.convert_line(sensor_, img, p, start, line);
         for (size_t k = 0; k < line.words.size(); ++k) schedule_.push(line.edges[k], line.words[k]);
         pushed_ += line.words.size();
-        schedule_.declare_until(line.edges.back());
+        // No word until the next line's first one (or the end of the frame): declaring the gap
+        // lets the controller finish a burst past this line's last word.
+        const uint64_t next_first =
+            p + 1 < lines ? CameraInterface::word_edge(start + uint64_t(2 * p + 3) * g.row_pixclks, 0, g.width / 2)
+                          : start + g.frame_pixclks;
+        schedule_.declare_until(next_first - 1);
         // Stay `lookahead_lines` ahead of simulated time.
         const uint64_t ahead = line.edges.back() > cfg_.lookahead_lines * 2 * g.row_pixclks
                                    ? line.edges.back() - cfg_.lookahead_lines * 2 * g.row_pixclks

@@ -43,18 +43,16 @@ const std::vector<RegisterDesc>& d5m_register_table() {
   return table;
 }
 
-D5mRegisters::D5mRegisters() { reset(); }
+D5mRegisters::D5mRegisters() {
+  index_.fill(-1);
+  const auto& t = d5m_register_table();
+  for (size_t i = 0; i < t.size(); ++i) index_[t[i].address] = int16_t(i);
+  reset();
+}
 
 void D5mRegisters::reset() {
   values_.clear();
   for (const auto& d : d5m_register_table()) values_.push_back(d.reset);
-}
-
-int D5mRegisters::index(uint8_t address) const {
-  const auto& t = d5m_register_table();
-  for (size_t i = 0; i < t.size(); ++i)
-    if (t[i].address == address) return int(i);
-  return -1;
 }
 
 std::optional<uint16_t> D5mRegisters::read(uint8_t address) const {

@@ -3,6 +3,7 @@
 // hardware specification. Registers are objects with a name, address, reset value, writable
 // mask and an optional write callback, so the I2C slave and the platform's direct configuration
 // go through one description.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -80,7 +81,8 @@ class D5mRegisters {
   const char* name(uint8_t address) const;
 
  private:
-  int index(uint8_t address) const;
+  int index(uint8_t address) const { return index_[address]; }
+  std::array<int16_t, 256> index_{};  // address -> position in the table, -1 if unimplemented
   std::vector<uint16_t> values_;
   std::vector<WriteHook> hooks_;
 };

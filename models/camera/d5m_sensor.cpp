@@ -81,10 +81,24 @@ D5mSensor::D5mSensor(const SensorOptions& options)
   if (options.read_noise_sigma < 0) throw InputError("camera read noise sigma must be >= 0");
   if (!(options.xclkin_hz > 0)) throw InputError("camera XCLKIN must be positive");
   latched_ = compute_geometry(regs_);
+  latch();
+}
+
+void D5mSensor::latch() {
+  l_.gain64[0] = gain_times_64(regs_.value(reg::kGreen1Gain));
+  l_.gain64[1] = gain_times_64(regs_.value(reg::kRedGain));
+  l_.gain64[2] = gain_times_64(regs_.value(reg::kBlueGain));
+  l_.gain64[3] = gain_times_64(regs_.value(reg::kGreen2Gain));
+  l_.test_pattern = regs_.value(reg::kTestPatternControl);
+  l_.tp_red = regs_.value(reg::kTestPatternRed);
+  l_.tp_green = regs_.value(reg::kTestPatternGreen);
+  l_.tp_blue = regs_.value(reg::kTestPatternBlue);
+  l_.tp_bar_width = regs_.value(reg::kTestPatternBarWidth);
 }
 
 const D5mGeometry& D5mSensor::begin_frame() {
   latched_ = compute_geometry(regs_);
+  latch();
   ++frames_started_;
   return latched_;
 }
@@ -107,29 +121,19 @@ void D5mSensor::check_source_fits(const D5mGeometry& g, const SensorOptions& o, 
 }
 
 uint16_t D5mSensor::sample(const cv::Mat& src, int row, int col) {
-  const D5mRegisters& r = regs_;
   const D5mGeometry& g = latched_;
   const bool odd_row = row & 1, odd_col = col & 1;
-  // Bayer phase: G1 R / B G2. Colour index in BGR order.
-  int channel;
-  uint8_t gain_reg;
-  if (!odd_row) {
-    channel = odd_col ? 2 : 1;
-    gain_reg = odd_col ? reg::kRedGain : reg::kGreen1Gain;
-  } else {
-    channel = odd_col ? 1 : 0;
-    gain_reg = odd_col ? reg::kGreen2Gain : reg::kBlueGain;
-  }
+  // Bayer phase: G1 R / B G2. Colour index in BGR order; gain slot G1, R, B, G2.
+  const int slot = (odd_row ? 2 : 0) + (odd_col ? 1 : 0);
+  static constexpr int kChannel[4] = {1, 2, 0, 1};
+  const int channel = kChannel[slot];
   uint32_t v12 = 0;
-  const uint16_t tp = r.value(reg::kTestPatternControl);
   const int pair_row = g.mirror_row ? g.height / 2 - 1 - row / 2 : row / 2;
   const int pair_col = g.mirror_column ? g.width / 2 - 1 - col / 2 : col / 2;
-  if (tp & 1) {
-    const int mode = (tp >> 3) & 0xF;
-    const uint16_t red = r.value(reg::kTestPatternRed), green = r.value(reg::kTestPatternGreen),
-                   blue = r.value(reg::kTestPatternBlue);
-    const uint16_t field = channel == 2 ? red : channel == 1 ? green : blue;
-    const int bar = std::max<int>(1, r.value(reg::kTestPatternBarWidth) + 1);
+  if (l_.test_pattern & 1) {
+    const int mode = (l_.test_pattern >> 3) & 0xF;
+    const uint16_t field = channel == 2 ? l_.tp_red : channel == 1 ? l_.tp_green : l_.tp_blue;
+    const int bar = int(l_.tp_bar_width) + 1;
     switch (mode) {
       case 1: v12 = uint32_t(pair_col * 2 * 4095 / std::max(1, g.width - 1)); break;        // horizontal gradient
       case 2: v12 = uint32_t(pair_row * 2 * 4095 / std::max(1, g.height - 1)); break;       // vertical gradient
@@ -150,7 +154,7 @@ uint16_t D5mSensor::sample(const cv::Mat& src, int row, int col) {
     const uint8_t v8 = src.channels() == 1 ? p[0] : p[channel];
     v12 = uint32_t(v8) << 4;
   }
-  v12 = v12 * gain_times_64(r.value(gain_reg)) / 64;
+  v12 = v12 * l_.gain64[slot] / 64;
   if (options_.read_noise_sigma > 0) {
     const double n = std::round(double(v12) + noise_(noise_rng_));
     v12 = uint32_t(std::clamp(n, 0.0, 4095.0));

@@ -80,6 +80,13 @@ class D5mSensor {
 
  private:
   uint16_t sample(const cv::Mat& src, int row, int col);
+  // Register values a frame reads per sample, latched with the geometry at frame start.
+  struct Latched {
+    uint32_t gain64[4] = {64, 64, 64, 64};  // G1, R, B, G2 (gain x 64)
+    uint16_t test_pattern = 0, tp_red = 0, tp_green = 0, tp_blue = 0, tp_bar_width = 0;
+  };
+  void latch();
+  Latched l_;
   SensorOptions options_;
   D5mRegisters regs_;
   D5mGeometry latched_;

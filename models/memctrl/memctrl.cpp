@@ -22,7 +22,15 @@ void MemCtrl::thread() {
       ++waits_;
     }
     if (engine_.cycle() >= end_cycle_) return;
-    engine_.step(step_limit_ ? std::min(end_cycle_, step_limit_()) : end_cycle_);
+    const std::uint64_t limit = step_limit_ ? std::min(end_cycle_, step_limit_()) : end_cycle_;
+    if (limit <= engine_.cycle()) {
+      // A producer/consumer has not declared past this cycle yet: let simulated time move on
+      // (it declares as time passes) instead of deciding beyond what is known.
+      wait(sc_core::sc_time(static_cast<double>(std::max<ps_t>(clk.edge(1) - clk.edge(0), 1000000)), sc_core::SC_PS));
+      ++waits_;
+      continue;
+    }
+    engine_.step(limit);
   }
 }
 

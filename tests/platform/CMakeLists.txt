@@ -1,0 +1,3 @@
+stereovp_add_test(test_run SOURCES test_run.cpp LIBS stereovp_golden nlohmann_json::nlohmann_json LABELS platform
+  TIMEOUT 900)
+add_dependencies(test_run stereovp)

@@ -1,0 +1,228 @@
+// stereovp run end to end, as a user runs it (one board per process, SystemC elaborates once):
+// the board's disparity equals stereovp match's golden output on every shared Middlebury pair
+// for arch 1-5, the RTL and model cores give identical stats, the thesis clocks run clean at
+// >= 30 fps, the thesis' single-buffer layout reports its torn frames, camera options behave,
+// and bad inputs fail cleanly.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "golden/camera_gray.h"
+#include "golden/matcher.h"
+#include "run_command.h"
+#include "shared_data.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using stereovp::testing::run_command;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("stereovp_run_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string bin() { return stereovp::testing::stereovp_binary().string(); }
+
+json load_json(const fs::path& p) {
+  std::ifstream f(p);
+  return json::parse(f);
+}
+
+// The stats a run must reproduce exactly, whatever core: everything but wall-clock figures.
+json comparable(json s) {
+  s.erase("wall_s");
+  s.erase("sim_to_wall");
+  s["pu"].erase("core");
+  return s;
+}
+
+cv::Mat golden_disparity(const fs::path& l, const fs::path& r, int arch, int shift_right_up = 0) {
+  const cv::Mat lg = stereovp::golden::camera_gray(cv::imread(l.string()));
+  cv::Mat rg = stereovp::golden::camera_gray(cv::imread(r.string()));
+  if (shift_right_up) {
+    // Row Start moved down by k lines: line p shows source line p + k, the last k lines are black.
+    cv::Mat s = cv::Mat::zeros(rg.size(), CV_8UC1);
+    rg.rowRange(shift_right_up, rg.rows).copyTo(s.rowRange(0, rg.rows - shift_right_up));
+    rg = s;
+  }
+  cv::Mat d(lg.size(), CV_8UC1);
+  stereovp::golden::match(lg.data, rg.data, lg.cols, lg.rows, lg.cols, stereovp::golden::params_for_arch(arch), d.data,
+                          d.cols);
+  return d;
+}
+
+struct E2E {
+  std::string set;
+  int arch;
+};
+
+class RunMiddlebury : public ::testing::TestWithParam<E2E> {};
+
+TEST_P(RunMiddlebury, BoardEqualsGoldenAndCoresAgree) {
+  const E2E& c = GetParam();
+  const fs::path dir = stereovp::testing::middlebury_dir(c.set);
+  const fs::path out = scratch(c.set + std::to_string(c.arch));
+  // The motorcycle pair (741 wide) needs more of the sensor than 2x binning allows.
+  const std::string bin_opt = c.set == "motorcycle" ? " --set camera.binning=1" : "";
+  json stats[2];
+  int i = 0;
+  for (const char* core : {"model", "rtl"}) {
+    const fs::path o = out / core;
+    const auto r = run_command(bin() + " run --quiet --frames 1 --arch " + std::to_string(c.arch) + " --core " + core +
+                                   " --left " + (dir / "left.png").string() + " --right " + (dir / "right.png").string() +
+                                   " --out " + o.string() + bin_opt,
+                               out);
+    ASSERT_EQ(r.status, 0) << core << ": " << r.err;
+    const cv::Mat d = cv::imread((o / "disparity_0000.png").string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat want = golden_disparity(dir / "left.png", dir / "right.png", c.arch);
+    ASSERT_EQ(d.size(), want.size());
+    EXPECT_EQ(cv::countNonZero(d != want), 0) << core << " core differs from the golden matcher";
+    stats[i++] = load_json(o / "stats.json");
+  }
+  EXPECT_EQ(comparable(stats[0]), comparable(stats[1])) << "model and RTL cores must give the same stats";
+  EXPECT_FALSE(stats[0]["data_lost"].get<bool>());
+  fs::remove_all(out);
+}
+
+std::vector<E2E> cases() {
+  std::vector<E2E> v;
+  for (const auto& s : stereovp::testing::middlebury_sets())
+    for (int a = 1; a <= 5; ++a) v.push_back({s, a});
+  return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSetsAllArchs, RunMiddlebury, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<E2E>& i) {
+                           return i.param.set + "_arch" + std::to_string(i.param.arch);
+                         });
+
+class ThesisClocks : public ::testing::TestWithParam<int> {};
+
+// 96 / 50 / 10 / 25.175 MHz, 640x480, 3 frames: nothing lost and the PU above 30 fps.
+TEST_P(ThesisClocks, CleanAndRealTime) {
+  const int arch = GetParam();
+  const fs::path out = scratch("thesis" + std::to_string(arch));
+  const auto r = run_command(bin() + " run --quiet --frames 3 --arch " + std::to_string(arch) + " --out " + out.string(), out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = load_json(out / "stats.json");
+  EXPECT_FALSE(s["data_lost"].get<bool>()) << s["losses"].dump();
+  for (const auto& [name, p] : s["ports"].items()) {
+    if (!p.contains("fifo")) continue;
+    EXPECT_EQ(p["fifo"]["overflows"].get<int>(), 0) << name;
+    EXPECT_EQ(p["fifo"]["underflows"].get<int>(), 0) << name;
+  }
+  EXPECT_EQ(s["pu"]["frames"].get<int>(), 3);
+  EXPECT_EQ(s["pu"]["torn_frames"].get<int>(), 0);
+  EXPECT_GE(s["pu"]["simulated_fps"].get<double>(), 30.0);
+  EXPECT_EQ(s["vga"]["underflows"].get<int>(), 0);
+  // Cameras at ~42.7 fps feed a 32.4 fps PU: some camera frames are dropped, by design only.
+  EXPECT_GT(s["cameras"]["left"]["frames_dropped_by_design"].get<int>(), 0);
+  EXPECT_EQ(s["cameras"]["left"]["words_lost"].get<int>(), 0);
+  for (int n = 0; n < 3; ++n) {
+    char name[32];
+    std::snprintf(name, sizeof name, "disparity_%04d.png", n);
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  }
+  EXPECT_TRUE(fs::exists(out / "vga_0000.png"));
+  EXPECT_TRUE(fs::exists(out / "config.json"));
+  fs::remove_all(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(Arch, ThesisClocks, ::testing::Values(1, 2, 3, 4, 5));
+
+// The thesis' single-buffer layout: cameras (a line per ~47.5 us) overwrite lines the PU (a line
+// per 64 us) has not read, and the run says so: torn frames counted, exit status 4.
+TEST(Run, SingleBufferLayoutReportsTornFrames) {
+  const fs::path out = scratch("single");
+  const auto r = run_command(bin() + " run --quiet --frames 3 --set memory.layout=single --out " + out.string(), out);
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("torn"), std::string::npos) << r.err;
+  const json s = load_json(out / "stats.json");
+  EXPECT_TRUE(s["data_lost"].get<bool>());
+  EXPECT_GT(s["pu"]["torn_frames"].get<int>(), 0);
+  EXPECT_EQ(s["cameras"]["left"]["frames_dropped_by_design"].get<int>(), 0);
+  fs::remove_all(out);
+}
+
+// Rectification by Row Start (thesis §2.3.1) and unsynchronised cameras.
+TEST(Run, VerticalOffsetShiftsTheRightImageAndPhaseDoesNotMatter) {
+  const fs::path dir = stereovp::testing::middlebury_dir("venus");
+  const fs::path out = scratch("offset");
+  const std::string pair = " --left " + (dir / "left.png").string() + " --right " + (dir / "right.png").string();
+  auto r = run_command(bin() + " run --quiet --frames 1 --arch 3 --set camera.right.vertical_offset=3" + pair +
+                           " --out " + (out / "a").string(),
+                       out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cv::Mat d = cv::imread((out / "a" / "disparity_0000.png").string(), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(cv::countNonZero(d != golden_disparity(dir / "left.png", dir / "right.png", 3, 3)), 0);
+  EXPECT_GT(cv::countNonZero(d != golden_disparity(dir / "left.png", dir / "right.png", 3, 0)), 1000);
+  r = run_command(bin() + " run --quiet --frames 1 --arch 3 --set camera.right.phase_us=9000" + pair + " --out " +
+                      (out / "b").string(),
+                  out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cv::Mat d2 = cv::imread((out / "b" / "disparity_0000.png").string(), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(cv::countNonZero(d2 != golden_disparity(dir / "left.png", dir / "right.png", 3)), 0);
+  fs::remove_all(out);
+}
+
+TEST(Run, BadInputs) {
+  const fs::path out = scratch("bad");
+  const fs::path t = stereovp::testing::middlebury_dir("tsukuba"), v = stereovp::testing::middlebury_dir("venus");
+  const fs::path m = stereovp::testing::middlebury_dir("motorcycle");
+  const std::string o = " --out " + (out / "o").string();
+  struct Bad {
+    std::string args, needle;
+  };
+  const std::vector<Bad> bad{
+      {"run --left /nonexistent.png --right " + (t / "right.png").string(), "does not exist"},
+      {"run --left " + (t / "left.png").string() + " --right " + (v / "right.png").string(), "right images 434x383"},
+      {"run --left " + (t / "left.png").string(), "both a left and a right"},
+      {"run --left " + (m / "left.png").string() + " --right " + (m / "right.png").string(), "too large for the sensor"},
+      {"run --set memory.polcy=request", "unknown configuration key 'memory.polcy'"},
+      {"run --set memory.policy=fastest", "'memory.policy' = 'fastest' is not one of"},
+      {"run --set clocks.sram_mhz=0", "'clocks.sram_mhz' = 0 is outside"},
+      {"run --set frames=two", "'frames' must be an integer"},
+      {"run --arch 7", "'pu.arch' = 7 is outside"},
+      {"run --core fast", "'pu.core' = 'fast' is not one of"},
+      {"run --config /nonexistent.json", "cannot be read"},
+      {"run --set memory.fifo_depth=24", "not a power of two"},
+  };
+  for (const auto& b : bad) {
+    const auto r = run_command(bin() + " " + b.args + o, out);
+    EXPECT_EQ(r.status, 2) << b.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(b.needle), std::string::npos) << b.args << "\nstderr: " << r.err;
+    EXPECT_EQ(r.err.rfind("stereovp: error:", 0), 0u) << r.err;
+  }
+  std::ofstream(out / "bad.json") << "{\"frames\": 2, }";
+  const auto r = run_command(bin() + " run --config " + (out / "bad.json").string() + o, out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("not valid JSON"), std::string::npos) << r.err;
+  fs::remove_all(out);
+}
+
+TEST(Run, ConfigFileAndResolvedConfigWritten) {
+  const fs::path out = scratch("cfg");
+  std::ofstream(out / "c.json") << R"({"frames": 1, "pu": {"arch": 2, "threshold": 20}, "input": {"scene_width": 320, "scene_height": 240}})";
+  const auto r = run_command(bin() + " run --quiet --config " + (out / "c.json").string() + " --set pu.threshold=30 --out " +
+                                 (out / "o").string(),
+                             out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json c = load_json(out / "o" / "config.json");
+  EXPECT_EQ(c["pu"]["arch"].get<int>(), 2);
+  EXPECT_EQ(c["pu"]["threshold"].get<int>(), 30);  // --set after the file
+  EXPECT_EQ(c["clocks"]["sram_mhz"].get<double>(), 50.0);  // defaults filled in
+  const json s = load_json(out / "o" / "stats.json");
+  EXPECT_EQ(s["image"]["width"].get<int>(), 320);
+  EXPECT_EQ(s["pu"]["threshold"].get<int>(), 30);
+  fs::remove_all(out);
+}
+
+}  // namespace
