@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(
-  cmake ninja-build g++ ccache pkg-config git
+  cmake ninja-build g++ ccache pkg-config git python3 bc time
   libsystemc-dev verilator yosys
   libopencv-dev libgtest-dev libcli11-dev nlohmann-json3-dev
 )
@@ -23,6 +23,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+# Clones in other folders (CI) still hit the cache: paths are hashed relative to the checkout.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(pwd)}"
 cmake --preset release >/dev/null
 cmake --build --preset release
 echo "setup: built $(pwd)/build/bin/stereovp" >&2
