@@ -7,6 +7,7 @@ add_executable(stereovp
   cmd_run.cpp
   board.cpp
   config.cpp
+  logging.cpp
 )
 target_link_libraries(stereovp PRIVATE stereovp_golden CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(stereovp PRIVATE ${STEREOVP_WARNINGS})

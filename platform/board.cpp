@@ -1,6 +1,8 @@
 // The DE2-70 top (board.h). One run of the board per process: SystemC elaborates once.
 #include "board.h"
 
+#include "logging.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -208,6 +210,7 @@ SC_MODULE(Supervisor) {
 
 BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool progress) {
   const auto wall0 = std::chrono::steady_clock::now();
+  configure_logging(cfg);
   const int frames = cfg["frames"].get<int>();
   const int arch = cfg["pu"]["arch"].get<int>();
   const int threshold = cfg["pu"]["threshold"].get<int>();
@@ -366,8 +369,11 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
 
   for (int c = 0; c < 2; ++c) {
     cam[c]->set_controller_time(ctrl_time);
-    cam[c]->set_capture_gate([&fb, c](uint64_t, ps_t t) {
-      return fb.start_capture(c, t) ? camera::CameraModule::Skip::kNone : camera::CameraModule::Skip::kByDesign;
+    cam[c]->set_capture_gate([&fb, c](uint64_t f, ps_t t) {
+      const bool go = fb.start_capture(c, t);
+      log_debug(c == 0 ? "camera_left" : "camera_right",
+                "frame " + std::to_string(f) + (go ? " captured" : " dropped by design: no free buffer"));
+      return go ? camera::CameraModule::Skip::kNone : camera::CameraModule::Skip::kByDesign;
     });
     mem::PortHooks w;
     w.base_of_frame = [&fb, c](uint32_t f) { return fb.write_base(c, f); };
@@ -380,7 +386,12 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
       const mem::SramTag tag = sram.array().tag(addr);
       if (tag.port != kCamPort[c] || tag.frame != fb.expected_tag(c, n)) {
         auto& chk = pu_checks[n];
-        if (chk.torn_words++ == 0) ++torn_frames;
+        if (chk.torn_words++ == 0) {
+          ++torn_frames;
+          log_warning("board", "PU frame " + std::to_string(n) + " reads a torn " + (c == 0 ? "left" : "right") +
+                                   " frame (word of camera frame " + std::to_string(tag.frame) + ", expected " +
+                                   std::to_string(fb.expected_tag(c, n)) + ")");
+        }
       }
       if (++fb.cam[c].words_read_in_frame == fb.frame_words) {
         fb.cam[c].words_read_in_frame = 0;
@@ -420,6 +431,10 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     return l != kNever && r != kNever && l < seen && r < seen;
   });
   pu.set_frame_limit(uint64_t(frames));
+  pu.on_frame_done([&](const pu::PuFrameRecord& f) {
+    log_info("pu", "frame " + std::to_string(f.index) + " done: " + std::to_string(f.done_edge - f.start_edge + 1) +
+                       " cycles, " + std::to_string(f.stall_cycles) + " stall cycles");
+  });
   pu.set_controller_final([&] {
     return std::max({ctrl_time(), f_pul.last_direct_ps(AsyncFifo::kWrite), f_pur.last_direct_ps(AsyncFifo::kWrite),
                      f_disp.last_direct_ps(AsyncFifo::kRead)});
@@ -555,6 +570,7 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
 
   // ---------------------------------------------------------------- losses
   auto lost = [&](const std::string& what) {
+    log_warning("board", "lost: " + what);
     res.losses.push_back(what);
     res.data_lost = true;
   };

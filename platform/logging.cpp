@@ -1,0 +1,57 @@
+#include "logging.h"
+
+#include <map>
+
+namespace stereovp::platform {
+
+namespace {
+
+int rank(const std::string& level) {
+  static const std::map<std::string, int> r{{"debug", 0}, {"info", 1}, {"warning", 2}, {"error", 3}};
+  return r.at(level);
+}
+
+// Debug messages are SC_INFO reports of a "<module>/debug" type, so that they can be enabled per
+// module independently of that module's info messages.
+void apply(const std::string& type, int level) {
+  using namespace sc_core;
+  sc_report_handler::set_actions((type + "/debug").c_str(), SC_INFO, level <= 0 ? SC_DISPLAY : SC_DO_NOTHING);
+  sc_report_handler::set_actions(type.c_str(), SC_INFO, level <= 1 ? SC_DISPLAY : SC_DO_NOTHING);
+  sc_report_handler::set_actions(type.c_str(), SC_WARNING, level <= 2 ? SC_DISPLAY : SC_DO_NOTHING);
+}
+
+int default_level = 2;
+std::map<std::string, int> module_level;
+
+void ensure(const std::string& module) {
+  if (!module_level.count(module)) {
+    module_level[module] = default_level;
+    apply(module, default_level);
+  }
+}
+
+}  // namespace
+
+void configure_logging(const nlohmann::json& cfg) {
+  default_level = rank(cfg["log"]["level"].get<std::string>());
+  module_level.clear();
+  for (auto it = cfg["log"]["modules"].begin(); it != cfg["log"]["modules"].end(); ++it) {
+    module_level[it.key()] = rank(it.value().get<std::string>());
+    apply(it.key(), module_level[it.key()]);
+  }
+}
+
+void log_debug(const std::string& module, const std::string& msg) {
+  ensure(module);
+  SC_REPORT_INFO((module + "/debug").c_str(), msg.c_str());
+}
+void log_info(const std::string& module, const std::string& msg) {
+  ensure(module);
+  SC_REPORT_INFO(module.c_str(), msg.c_str());
+}
+void log_warning(const std::string& module, const std::string& msg) {
+  ensure(module);
+  SC_REPORT_WARNING(module.c_str(), msg.c_str());
+}
+
+}  // namespace stereovp::platform
