@@ -14,4 +14,4 @@ target_compile_options(stereovp PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp PRIVATE stereovp_traffic)  # contention study (issue 4)
 target_link_libraries(stereovp PRIVATE stereovp_pu_rtl)  # match --impl rtl (issue 3)
 target_link_libraries(stereovp PRIVATE stereovp_camera_sc stereovp_memctrl_tlm stereovp_sram stereovp_vga_sc
-  stereovp_pu_fifo stereovp_systemc)  # the board (issue 5)
+  stereovp_pu_sc stereovp_systemc)  # the board (issue 5)

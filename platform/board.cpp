@@ -21,7 +21,7 @@
 #include "golden/errors.h"
 #include "golden/scene.h"
 #include "memctrl/memctrl.h"
-#include "pu/pu_fifo_driver.h"
+#include "pu/pu_module.h"
 #include "sram/ssram.h"
 #include "vga/vga_module.h"
 
@@ -351,7 +351,8 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   pc.width = W;
   pc.height = H;
   pc.threshold = threshold;
-  pu::PuFifoDriver pu(pc, &f_pul, &f_pur, &f_disp);
+  pu::PuModule pum("pu", pc, &f_pul, &f_pur, &f_disp);
+  pu::PuFifoDriver& pu = pum.driver();
 
   vga::VgaModule vgam("vga", vc);
   vgam.attach(f_vga);
@@ -431,7 +432,7 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     return l != kNever && r != kNever && l < seen && r < seen;
   });
   pu.set_frame_limit(uint64_t(frames));
-  pu.on_frame_done([&](const pu::PuFrameRecord& f) {
+  pum.on_frame_done([&](const pu::PuFrameRecord& f) {
     log_info("pu", "frame " + std::to_string(f.index) + " done: " + std::to_string(f.done_edge - f.start_edge + 1) +
                        " cycles, " + std::to_string(f.stall_cycles) + " stall cycles");
   });

@@ -21,3 +21,8 @@ add_library(stereovp_pu_fifo STATIC pu_fifo_driver.cpp)
 target_include_directories(stereovp_pu_fifo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(stereovp_pu_fifo PUBLIC stereovp_pu_model stereovp_fifo)
 target_compile_options(stereovp_pu_fifo PRIVATE ${STEREOVP_WARNINGS})
+
+# The PU as a SystemC module (frame-done event for the board's interrupt line).
+add_library(stereovp_pu_sc STATIC pu_module.cpp)
+target_link_libraries(stereovp_pu_sc PUBLIC stereovp_pu_fifo stereovp_systemc)
+target_compile_options(stereovp_pu_sc PRIVATE ${STEREOVP_WARNINGS})

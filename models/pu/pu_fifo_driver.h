@@ -41,7 +41,9 @@ class PuFifoDriver {
   ~PuFifoDriver();
 
   // Time up to which every controller access to the three FIFOs is known (all accesses at
-  // times < final_ps() have been made). Set by the platform; default: the FIFOs' last accesses.
+  // times < final_ps() have been made). The default, the three FIFOs' last controller accesses,
+  // is only a lower bound: a board sets the controller's decision time, or the PU may be asked
+  // for accesses it cannot compute yet (the FIFO then throws rather than guess).
   void set_controller_final(std::function<mem::ps_t()> f) { controller_final_ = std::move(f); }
   // Asked at each PU edge while the core is idle: may frame number n start at this edge?
   // (The platform answers from its frame-buffer bookkeeping.) Default: always.

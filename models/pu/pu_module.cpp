@@ -1,0 +1,26 @@
+#include "pu/pu_module.h"
+
+namespace stereovp::pu {
+
+PuModule::PuModule(sc_core::sc_module_name name, const PuFifoDriver::Config& cfg, mem::AsyncFifo* left,
+                   mem::AsyncFifo* right, mem::AsyncFifo* out, sc_core::sc_time period)
+    : sc_core::sc_module(name), driver_(cfg, left, right, out), period_(period) {
+  driver_.on_frame_done([this](const PuFrameRecord& f) {
+    if (observer_) observer_(f);
+    // The driver may run ahead of SystemC time (it is clocked from the controller's decisions):
+    // the event fires at the edge the core set done.
+    const mem::ps_t t = driver_.config().clk.edge(f.done_edge);
+    const mem::ps_t now = static_cast<mem::ps_t>(sc_core::sc_time_stamp().value());
+    frame_done_.notify(t > now ? sc_core::sc_time(static_cast<double>(t - now), sc_core::SC_PS) : sc_core::SC_ZERO_TIME);
+  });
+  SC_THREAD(run);
+}
+
+void PuModule::run() {
+  for (;;) {
+    wait(period_);
+    driver_.advance();
+  }
+}
+
+}  // namespace stereovp::pu
