@@ -560,6 +560,8 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
                   {"frame_bytes", uint64_t(S) * 4},
                   {"controller_busy_fraction", engine.cycle() ? double(engine.busy_cycles()) / double(engine.cycle()) : 0.0},
                   {"controller_cycles", engine.cycle()},
+                  {"controller_decisions", engine.decisions()},
+                  {"controller_waits", memctrl.waits()},
                   {"bus_errors", memctrl.bus_errors()},
                   {"timing_mismatches", memctrl.timing_mismatches()},
                   {"sram_errors", sram.stats().errors()}};

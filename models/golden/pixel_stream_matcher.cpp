@@ -64,22 +64,34 @@ void PixelStreamMatcher::column(int c, int row) {
 }
 
 // Output pixel (c - r, row - r): minimum of packed keys, smallest SAD, then largest SIM, then d.
-// Loops run over d (contiguous) so they vectorize.
+// The window sums run along the row (add the entering column, subtract the leaving one); a
+// candidate that becomes valid at this column (d = x - r) is summed in full. Loops run over d
+// (contiguous) so that they vectorize.
 void PixelStreamMatcher::select(int c, int row) {
   const int w = p_.window, D = p_.range;
   const int x = c - r_, y = row - r_;
   const int n = std::min(D - 1, x - r_) + 1;  // candidates 0 .. n-1
   uint32_t* s = sum_sad_.data();
   uint32_t* m = sum_sim_.data();
-  std::fill(s, s + n, 0u);
-  std::fill(m, m + n, 0u);
-  for (int j = c - w + 1; j <= c; ++j) {
-    const uint32_t* cs = &col_sad_[size_t(j) * size_t(D)];
-    const uint32_t* cm = &col_sim_[size_t(j) * size_t(D)];
-    for (int d = 0; d < n; ++d) {
-      s[d] += cs[d];
-      m[d] += cm[d];
+  const int running = c == w - 1 ? 0 : std::min(n, c - w + 1);  // d <= c - w: column c - w is valid
+  if (running > 0) {
+    const uint32_t* cs_in = &col_sad_[size_t(c) * size_t(D)];
+    const uint32_t* cm_in = &col_sim_[size_t(c) * size_t(D)];
+    const uint32_t* cs_out = &col_sad_[size_t(c - w) * size_t(D)];
+    const uint32_t* cm_out = &col_sim_[size_t(c - w) * size_t(D)];
+    for (int d = 0; d < running; ++d) {
+      s[d] = s[d] + cs_in[d] - cs_out[d];
+      m[d] = m[d] + cm_in[d] - cm_out[d];
     }
+  }
+  for (int d = running; d < n; ++d) {
+    uint32_t ss = 0, mm = 0;
+    for (int j = c - w + 1; j <= c; ++j) {
+      ss += col_sad_[size_t(j) * size_t(D) + size_t(d)];
+      mm += col_sim_[size_t(j) * size_t(D) + size_t(d)];
+    }
+    s[d] = ss;
+    m[d] = mm;
   }
   const uint64_t sim_max = uint64_t(w) * uint64_t(w);
   uint64_t best = ~uint64_t(0);
