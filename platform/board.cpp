@@ -21,6 +21,7 @@
 #include "golden/errors.h"
 #include "golden/scene.h"
 #include "memctrl/memctrl.h"
+#include "memctrl/stats_json.h"
 #include "pu/pu_module.h"
 #include "sram/ssram.h"
 #include "vga/vga_module.h"
@@ -493,27 +494,11 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   // ---------------------------------------------------------------- stats
   BoardResult res;
   json& st = res.stats;
-  auto port_json = [&](int p, AsyncFifo* f) {
-    const auto& ps = engine.port_stats()[size_t(p)];
-    json j;
-    j["port"] = mem::port_name(p);
-    j["words"] = ps.words;
-    j["bursts"] = ps.bursts;
-    j["mean_burst"] = ps.bursts ? double(ps.words) / double(ps.bursts) : 0.0;
-    j["max_burst"] = ps.max_burst;
-    j["mb_per_s"] = sim_s > 0 ? double(ps.words) * 4 / sim_s / 1e6 : 0.0;
-    j["max_wait_cycles"] = ps.max_wait_cycles;
-    j["late_words"] = ps.late;
-    if (f) {
-      const auto& fs = f->stats();
-      j["fifo"] = {{"name", f->config().name}, {"high_water", fs.high_water}, {"overflows", fs.overflow.count},
-                   {"underflows", fs.underflow.count}, {"writes", fs.writes}, {"reads", fs.reads}};
-    }
-    return j;
-  };
   const char* names[] = {"camera_left", "camera_right", "disparity", "spare_write",
                          "pu_left",     "pu_right",     "vga",       "spare_read"};
-  for (int p = 0; p < mem::kPorts; ++p) st["ports"][names[p]] = port_json(p, ports[size_t(p)]);
+  // Per port: the controller's own export (words, bursts, MB/s, FIFO counters with first/last loss).
+  const json ctrl_json = mem::controller_stats_json(engine, sim_s);
+  for (int p = 0; p < mem::kPorts; ++p) st["ports"][names[p]] = ctrl_json["ports"][size_t(p)];
   for (int c = 0; c < 2; ++c) {
     const auto& cs = cam[c]->stats();
     const auto& g = cam[c]->geometry();
@@ -554,6 +539,8 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   st["vga"] = vgam.scanout().stats().to_json();
   st["vga"]["display_tears"] = display_tears;
   st["memory"] = {{"layout", fb.double_buffered ? "double" : "single"},
+                  {"policy", ctrl_json["policy"]},
+                  {"read_stop", ctrl_json["read_stop"]},
                   {"line_stride_words", stride},
                   {"buffer_words", S},
                   {"disparity_buffers", fb.disp_base.size()},

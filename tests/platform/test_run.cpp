@@ -116,8 +116,8 @@ TEST_P(ThesisClocks, CleanAndRealTime) {
   EXPECT_FALSE(s["data_lost"].get<bool>()) << s["losses"].dump();
   for (const auto& [name, p] : s["ports"].items()) {
     if (!p.contains("fifo")) continue;
-    EXPECT_EQ(p["fifo"]["overflows"].get<int>(), 0) << name;
-    EXPECT_EQ(p["fifo"]["underflows"].get<int>(), 0) << name;
+    EXPECT_EQ(p["fifo"]["overflow"]["count"].get<int>(), 0) << name;
+    EXPECT_EQ(p["fifo"]["underflow"]["count"].get<int>(), 0) << name;
   }
   EXPECT_EQ(s["pu"]["frames"].get<int>(), 3);
   EXPECT_EQ(s["pu"]["torn_frames"].get<int>(), 0);
