@@ -8,8 +8,6 @@ namespace stereovp::camera {
 
 CameraModule::CameraModule(sc_core::sc_module_name name, const Config& cfg, ImageSource& source)
     : sc_core::sc_module(name), cfg_(cfg), source_(source), sensor_(cfg.sensor) {
-  const double f = pixclk_hz(sensor_.registers(), cfg.sensor.xclkin_hz);
-  (void)f;
   clk_.hz = static_cast<uint64_t>(std::llround(cfg.pixclk_hz));
   clk_.phase_ps = cfg.phase_ps;
   gate_ = [](uint64_t, mem::ps_t) { return Skip::kNone; };

@@ -35,7 +35,7 @@ class CameraModule : public sc_core::sc_module {
  public:
   struct Config {
     SensorOptions sensor;
-    double pixclk_hz = 96e6;     // must equal what the sensor's registers give from XCLKIN
+    double pixclk_hz = 96e6;     // the board checks it equals what the registers give from XCLKIN
     mem::ps_t phase_ps = 0;      // time of PIXCLK edge 0 = start of frame 0
     unsigned lookahead_lines = 2;
   };
@@ -56,7 +56,7 @@ class CameraModule : public sc_core::sc_module {
   const mem::Clock& pixclk() const { return clk_; }
   const CameraStats& stats() const;
   const D5mGeometry& geometry() const { return sensor_.frame_geometry(); }
-  // Frame start edge of the frame in progress, and the frame period in PIXCLKs.
+  // PIXCLK edge at which the frame in progress started.
   uint64_t frame_start_edge() const { return frame_start_; }
 
  private:
