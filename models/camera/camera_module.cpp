@@ -27,8 +27,8 @@ mem::ps_t CameraModule::now_ps() const {
 }
 
 // Per-frame loss accounting from the FIFO's outcomes (a refused write is a lost word).
-void CameraModule::collect_outcomes() const {
-  auto& res = const_cast<mem::QueuedSchedule&>(schedule_).results;
+void CameraModule::collect_outcomes() {
+  auto& res = schedule_.results;
   while (!res.empty()) {
     const auto& r = res.front();
     while (frame_seq_.size() > 1 && frame_seq_[1].first <= r.seq) frame_seq_.pop_front();
@@ -46,7 +46,7 @@ void CameraModule::collect_outcomes() const {
   }
 }
 
-const CameraStats& CameraModule::stats() const {
+const CameraStats& CameraModule::stats() {
   collect_outcomes();
   return stats_;
 }
@@ -61,7 +61,6 @@ void CameraModule::run() {
   GrayLine line;
   for (uint64_t frame = 0;; ++frame) {
     const D5mGeometry& g = sensor_.begin_frame();  // geometry writes take effect here
-    frame_start_ = start;
     ++stats_.frames_started;
     const int lines = g.height / 2;
     // No word of a frame comes before its first B/G2 row: the FIFO may look that far already.

@@ -54,14 +54,13 @@ class CameraModule : public sc_core::sc_module {
   // Edge up to which the FIFO may ask for this camera's words (the controller's step limit).
   uint64_t horizon_edge() const { return schedule_.horizon(); }
   const mem::Clock& pixclk() const { return clk_; }
-  const CameraStats& stats() const;
+  // Takes in the FIFO outcomes seen so far (per-frame loss accounting), then reports.
+  const CameraStats& stats();
   const D5mGeometry& geometry() const { return sensor_.frame_geometry(); }
-  // PIXCLK edge at which the frame in progress started.
-  uint64_t frame_start_edge() const { return frame_start_; }
 
  private:
   void run();
-  void collect_outcomes() const;
+  void collect_outcomes();
   mem::ps_t now_ps() const;
 
   Config cfg_;
@@ -73,11 +72,10 @@ class CameraModule : public sc_core::sc_module {
   mem::AsyncFifo* fifo_ = nullptr;
   std::function<Skip(uint64_t, mem::ps_t)> gate_;
   std::function<mem::ps_t()> controller_time_;
-  uint64_t frame_start_ = 0;
   // Which captured frame each pushed word belongs to: (first seq, frame) per captured frame.
-  mutable std::deque<std::pair<uint64_t, uint64_t>> frame_seq_;
-  mutable uint64_t pushed_ = 0, last_lossy_frame_ = ~0ull;
-  mutable CameraStats stats_;
+  std::deque<std::pair<uint64_t, uint64_t>> frame_seq_;
+  uint64_t pushed_ = 0, last_lossy_frame_ = ~0ull;
+  CameraStats stats_;
 };
 
 }  // namespace stereovp::camera

@@ -148,9 +148,4 @@ uint64_t PuFifoDriver::advance() {
   return next_edge_;
 }
 
-bool PuFifoDriver::advance_to(uint64_t e) {
-  advance();
-  return next_edge_ >= e;
-}
-
 }  // namespace stereovp::pu

@@ -57,8 +57,6 @@ class PuFifoDriver {
 
   // Simulates as far as the controller's progress allows; returns the next unsimulated edge.
   uint64_t advance();
-  // Simulates up to (excluding) edge `e` if allowed; returns true when it got there.
-  bool advance_to(uint64_t e);
 
   uint64_t next_edge() const { return next_edge_; }
   uint64_t frames_done() const { return frames_.size(); }

@@ -19,7 +19,7 @@ struct PuRun {
   std::vector<uint32_t> out_words;
   std::vector<uint64_t> out_edges;  // controller edges at which disparity words were taken
   std::vector<pu::PuFrameRecord> frames;
-  uint64_t left_stalls = 0;
+  uint64_t fifo_losses = 0;  // overflows + underflows on the three FIFOs
 };
 
 PuRun run(const std::string& core, int arch, const stereovp::testing::GrayPair& p, int frames, double gap,
@@ -65,7 +65,8 @@ PuRun run(const std::string& core, int arch, const stereovp::testing::GrayPair& 
   }
   drv.advance();
   res.frames = drv.frames();
-  res.left_stalls = left.stats().overflow.count + left.stats().underflow.count + out.stats().overflow.count +
+  res.fifo_losses = left.stats().overflow.count + left.stats().underflow.count + right.stats().overflow.count +
+                    right.stats().underflow.count + out.stats().overflow.count +
                     out.stats().underflow.count;
   return res;
 }
@@ -95,7 +96,7 @@ TEST(PuFifoDriver, ImagesEqualGoldenAndCoresAgree) {
     for (int y = 0; y < p.height; ++y)
       for (int x = 0; x < p.width; ++x)
         ASSERT_EQ(got.at<uint8_t>(y, x), want[size_t(y * p.width + x)]) << "arch " << arch << " " << x << "," << y;
-    EXPECT_EQ(m.left_stalls, 0u);  // no FIFO loss: the PU holds, the stand-in respects the flags
+    EXPECT_EQ(m.fifo_losses, 0u);  // no FIFO loss: the PU holds, the stand-in respects the flags
   }
 }
 
