@@ -6,6 +6,7 @@ add_executable(stereovp
   cmd_contention.cpp
   cmd_run.cpp
   board.cpp
+  board_firmware.cpp
   config.cpp
   logging.cpp
 )
@@ -15,3 +16,4 @@ target_link_libraries(stereovp PRIVATE stereovp_traffic)  # contention study (is
 target_link_libraries(stereovp PRIVATE stereovp_pu_rtl)  # match --impl rtl (issue 3)
 target_link_libraries(stereovp PRIVATE stereovp_camera_sc stereovp_memctrl_tlm stereovp_sram stereovp_vga_sc
   stereovp_pu_sc stereovp_systemc)  # the board (issue 5)
+target_link_libraries(stereovp PRIVATE stereovp_firmware stereovp_i2c)  # firmware on the board (issue 6)

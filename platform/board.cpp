@@ -1,6 +1,7 @@
 // The DE2-70 top (board.h). One run of the board per process: SystemC elaborates once.
 #include "board.h"
 
+#include "board_firmware.h"
 #include "logging.h"
 
 #include <unistd.h>
@@ -219,6 +220,8 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   const auto& spec = golden::arch_spec(arch);
   const unsigned depth = cfg["memory"]["fifo_depth"].get<unsigned>();
   const int binning = cfg["camera"]["binning"].get<int>();
+  const std::string program = cfg["firmware"]["program"];
+  const bool fw = !program.empty();  // with firmware, the registers run the board (board_firmware.h)
   if (binning != 1 && binning != 2 && binning != 4)
     throw InputError("configuration key 'camera.binning' = " + std::to_string(binning) + " is not 1, 2 or 4");
 
@@ -268,6 +271,10 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   vc.scanout.false_colour = cfg["vga"]["false_colour"].get<bool>();
   if (cfg["vga"]["screenshots"].get<bool>() && !vga_png_pattern.empty()) vc.scanout.png_pattern = vga_png_pattern;
   vc.scanout.retain_captures = false;
+  // With firmware the controller may lag SystemC time (it never decides past the firmware's
+  // horizon), so the VGA must not evaluate its FIFO at SystemC time; the controller's flag
+  // queries evaluate the reads instead.
+  vc.flush = !fw;
   // Every frame the monitor shows during the run (a bound well above the run's length).
   for (uint64_t f = 0; f < uint64_t(frames) * 4 + 8; ++f) vc.scanout.capture_frames.insert(f);
   const Clock vgaclk = vga::VgaTiming(vc.scanout.timing).clock();
@@ -284,6 +291,7 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   const uint32_t S = stride * std::max<uint32_t>(uint32_t(H), vga::VgaTiming::kVActive);
   const uint32_t total = mem::SramArray::kWords;
   int disp_buffers = 1;
+  if (fw) fb.double_buffered = false;
   if (fb.double_buffered) {
     if (6ull * S <= total) disp_buffers = 2;
     else if (5ull * S > total)
@@ -312,6 +320,7 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     camcfg[c].pixclk_hz = cam_hz;
     camcfg[c].phase_ps = ps_t(std::llround(cj["phase_us"].get<double>() * 1e6));
     cam[c] = std::make_unique<camera::CameraModule>(c == 0 ? "camera_left" : "camera_right", camcfg[c], *src[c].src);
+    if (fw) continue;  // the firmware configures the sensors over I2C
     configure_sensor(cam[c]->sensor(), W, H, binning, cj["vertical_offset"].get<int>(), xclkin, cam_hz);
     const double got = camera::pixclk_hz(cam[c]->sensor().registers(), xclkin);
     if (std::fabs(got - cam_hz) > 1.0) throw InputError("camera PIXCLK from the PLL is " + std::to_string(got) + " Hz");
@@ -340,7 +349,19 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   cc.ports[size_t(kVgaPort)] =
       mem::AddrGenConfig{0, vga::VgaTiming::kWordsPerLine, stride, vga::VgaTiming::kVActive, true};
   cc.ports[3].enable = cc.ports[7].enable = false;  // spare ports: unbound without firmware traffic
-  std::array<AsyncFifo*, mem::kPorts> ports{&f_cam0, &f_cam1, &f_disp, nullptr, &f_pul, &f_pur, &f_vga, nullptr};
+  // With firmware every port starts disabled (the reset state of the registers) and the spare
+  // ports get FIFOs to the copy engine.
+  std::unique_ptr<AsyncFifo> f_spare_w, f_spare_r;
+  if (fw) {
+    // R2 (VGA) comes out of reset scanning 640x480 from word 0, so the monitor shows the SSRAM
+    // from power-up without underflowing; every other port waits for the firmware.
+    for (auto& pc : cc.ports) pc.enable = false;
+    cc.ports[size_t(kVgaPort)] = mem::AddrGenConfig{0, vga::VgaTiming::kWordsPerLine, vga::VgaTiming::kWordsPerLine,
+                                                    vga::VgaTiming::kVActive, true};
+    f_spare_w = std::make_unique<AsyncFifo>(fifo_cfg("fifo_spare_write", ctrl, ctrl));
+    f_spare_r = std::make_unique<AsyncFifo>(fifo_cfg("fifo_spare_read", ctrl, ctrl));
+  }
+  std::array<AsyncFifo*, mem::kPorts> ports{&f_cam0, &f_cam1, &f_disp, f_spare_w.get(), &f_pul, &f_pur, &f_vga, f_spare_r.get()};
   mem::MemCtrl memctrl("memctrl", cc, ports);
   memctrl.socket.bind(sram.socket);
   mem::Controller& engine = memctrl.engine();
@@ -358,6 +379,15 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   vga::VgaModule vgam("vga", vc);
   vgam.attach(f_vga);
 
+  std::unique_ptr<FirmwareBoard> fwb;
+  if (fw) {
+    const uint32_t switches = cfg["board"]["switches"].get<uint32_t>() | uint32_t(threshold);
+    fwb = std::make_unique<FirmwareBoard>(
+        FirmwareBoardParts{sram, {cam[0].get(), cam[1].get()}, ports, memctrl, pum, vgam, ctrl, puclk, W, H, spec,
+                           cam_hz, xclkin, camcfg[0].sensor, switches, uint32_t(frames)},
+        program, cfg["firmware"]["quantum_us"].get<double>());
+  }
+
   // ---------------------------------------------------------------- bookkeeping hooks
   struct PuFrameCheck {
     uint64_t torn_words = 0;
@@ -365,12 +395,12 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   std::map<uint32_t, PuFrameCheck> pu_checks;
   uint64_t torn_frames = 0, display_tears = 0, vga_frame_tag = ~0ull;
   bool vga_frame_torn = false;
-  std::vector<cv::Mat> disparity(static_cast<size_t>(frames));
+  std::map<int, cv::Mat> disparity;
   std::vector<int> pending_dump;
   auto ctrl_time = [&] { return ctrl.edge(engine.cycle()); };
 
-  for (int c = 0; c < 2; ++c) {
-    cam[c]->set_controller_time(ctrl_time);
+  for (int c = 0; c < 2; ++c) cam[c]->set_controller_time(ctrl_time);
+  for (int c = 0; c < 2 && !fw; ++c) {
     cam[c]->set_capture_gate([&fb, c](uint64_t f, ps_t t) {
       const bool go = fb.start_capture(c, t);
       log_debug(c == 0 ? "camera_left" : "camera_right",
@@ -404,14 +434,14 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   }
   {
     mem::PortHooks d;
-    d.base_of_frame = [&fb](uint32_t n) { return fb.disp_base[n % fb.disp_base.size()]; };
+    d.base_of_frame = [&](uint32_t n) { return fw ? fwb->disparity_base(n) : fb.disp_base[n % fb.disp_base.size()]; };
     d.frame_written = [&](uint32_t n, uint64_t) { pending_dump.push_back(int(n)); };
     engine.set_hooks(kDispPort, d);
     mem::PortHooks v;
     v.base_of_frame = [&](uint32_t) {
       vga_frame_tag = ~0ull;
       vga_frame_torn = false;
-      return fb.display_base(display);
+      return fw ? fwb->port_base_now(kVgaPort) : fb.display_base(display);
     };
     v.word_read = [&](uint32_t addr, uint32_t, uint64_t) {
       const mem::SramTag tag = sram.array().tag(addr);
@@ -426,14 +456,17 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   }
   // The PU starts frame n once both input frames of n are complete (seen through a synchronizer,
   // three PU clocks, like the FIFO flags).
-  pu.set_start_gate([&](uint64_t edge, uint64_t n) {
-    if (edge < 3) return false;
-    const ps_t seen = puclk.edge(edge - 3);
-    const ps_t l = fb.assign(0, uint32_t(n)), r = fb.assign(1, uint32_t(n));
-    return l != kNever && r != kNever && l < seen && r < seen;
-  });
-  pu.set_frame_limit(uint64_t(frames));
+  if (!fw) {
+    pu.set_start_gate([&](uint64_t edge, uint64_t n) {
+      if (edge < 3) return false;
+      const ps_t seen = puclk.edge(edge - 3);
+      const ps_t l = fb.assign(0, uint32_t(n)), r = fb.assign(1, uint32_t(n));
+      return l != kNever && r != kNever && l < seen && r < seen;
+    });
+    pu.set_frame_limit(uint64_t(frames));
+  }
   pum.on_frame_done([&](const pu::PuFrameRecord& f) {
+    if (fwb) fwb->pu_frame_done(f);
     log_info("pu", "frame " + std::to_string(f.index) + " done: " + std::to_string(f.done_edge - f.start_edge + 1) +
                        " cycles, " + std::to_string(f.stall_cycles) + " stall cycles");
   });
@@ -444,13 +477,17 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   // Dump each disparity frame from SRAM once its last burst has landed (before the next step).
   auto dump = [&] {
     for (int n : pending_dump) {
-      if (n >= frames) continue;
-      const uint32_t base = fb.disp_base[size_t(n) % fb.disp_base.size()];
+      if (!fw && n >= frames) continue;
+      FirmwareBoard::DispFrame g{fb.disp_base.empty() ? 0 : fb.disp_base[size_t(n) % fb.disp_base.size()], wpl, stride, uint32_t(H)};
+      if (fw) g = fwb->disparity_frame(uint32_t(n));
+      // The PU writes ceil(W/4) words per line; a firmware geometry that differs is dumped as is.
+      const int dw = int(g.words_per_line) * 4, dh = int(g.lines);
       std::vector<uint32_t> words;
-      words.reserve(fb.frame_words);
-      for (uint32_t y = 0; y < uint32_t(H); ++y)
-        for (uint32_t i = 0; i < wpl; ++i) words.push_back(sram.array().word(base + y * stride + i));
-      disparity[size_t(n)] = pu::unpack_words(words, W, H);
+      words.reserve(size_t(g.words_per_line) * g.lines);
+      for (uint32_t y = 0; y < g.lines; ++y)
+        for (uint32_t i = 0; i < g.words_per_line; ++i) words.push_back(sram.array().word((g.base + y * g.stride + i) % mem::SramArray::kWords));
+      cv::Mat m = pu::unpack_words(words, dw, dh);
+      disparity[n] = dw == W && dh == H ? m : (dw >= W && dh == H ? m(cv::Rect(0, 0, W, H)).clone() : m);
       fb.latest_disp = n;
     }
     pending_dump.clear();
@@ -470,13 +507,18 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     lim = std::min(lim, limit_from(cam[0]->pixclk(), cam[0]->horizon_edge()));
     lim = std::min(lim, limit_from(cam[1]->pixclk(), cam[1]->horizon_edge()));
     lim = std::min(lim, limit_from(vgaclk, vgam.scanout().horizon()));
+    if (fwb) lim = fwb->limit_step(lim);
     return lim;
   });
   memctrl.set_quantum(ps_t(20) * 1000000);  // 20 us of temporal decoupling
 
   Supervisor sup("supervisor");
   const bool tty = progress && ::isatty(2);
-  sup.finished = [&] { return pu.frames_done() >= uint64_t(frames) && fb.latest_disp >= frames - 1; };
+  sup.finished = [&] {
+    if (fwb)
+      return fwb->firmware_done() && fwb->quiescent() && fb.latest_disp + 1 >= int64_t(pu.frames_done());
+    return pu.frames_done() >= uint64_t(frames) && fb.latest_disp >= frames - 1;
+  };
   sup.report = [&] {
     if (tty)
       std::fprintf(stderr, "\rstereovp: %.1f ms simulated, PU frame %llu/%d", double(now_ps()) / 1e9,
@@ -485,7 +527,8 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
 
   // A run that cannot finish (e.g. no input ever completes) ends at a simulated-time limit.
   const double frame_s = double(W) * H / puclk.hz;
-  const sc_core::sc_time limit(std::max(1.0, 20.0 * frames * std::max(frame_s, 0.03)), sc_core::SC_SEC);
+  const sc_core::sc_time limit = fw ? sc_core::sc_time(cfg["firmware"]["time_limit_ms"].get<double>(), sc_core::SC_MS)
+                                    : sc_core::sc_time(std::max(1.0, 20.0 * frames * std::max(frame_s, 0.03)), sc_core::SC_SEC);
   sc_core::sc_start(limit);
   if (tty) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -522,6 +565,7 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     pu_cycles += f.done_edge - f.start_edge + 1;
     pf.push_back({{"frame", f.index}, {"start_us", double(puclk.edge(f.start_edge)) / 1e6},
                   {"cycles", f.done_edge - f.start_edge + 1}, {"stall_cycles", f.stall_cycles},
+                  {"threshold", f.threshold}, {"width", f.width}, {"height", f.height},
                   {"torn_words", pu_checks.count(uint32_t(f.index)) ? pu_checks[uint32_t(f.index)].torn_words : 0}});
   }
   const double pu_fps = pu.frames_done() && pu_cycles ? double(pu.frames_done()) * double(puclk.hz) / double(pu_cycles) : 0;
@@ -571,13 +615,27 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     if (f->stats().underflow.count) lost(f->config().name + ": " + std::to_string(f->stats().underflow.count) + " underflows");
     if (engine.port_stats()[size_t(p)].late) lost(mem::port_name(p) + ": " + std::to_string(engine.port_stats()[size_t(p)].late) + " late read words");
   }
+  if (fwb) {
+    torn_frames = fwb->torn_frames();
+    st["pu"]["torn_frames"] = torn_frames;
+    st["firmware"] = fwb->stats();
+    st["firmware"]["program"] = program;
+    for (const auto& l : fwb->losses()) lost(l);
+    st["finished"] = fwb->firmware_done();
+    res.firmware_failed = fwb->failed();
+    res.firmware_exit = fwb->exit_code();
+    if (!fwb->firmware_done())
+      res.firmware_message = "firmware " + program + " did not return before the simulated-time limit of " +
+                             std::to_string(cfg["firmware"]["time_limit_ms"].get<double>()) + " ms";
+    else if (fwb->exit_code() != 0)
+      res.firmware_message = "firmware " + program + " returned " + std::to_string(fwb->exit_code());
+  }
   if (torn_frames) lost(std::to_string(torn_frames) + " torn processing-unit frames");
   if (memctrl.bus_errors()) lost(std::to_string(memctrl.bus_errors()) + " bus errors");
-  if (!st["finished"].get<bool>()) lost("only " + std::to_string(pu.frames_done()) + " of " + std::to_string(frames) + " frames finished before the time limit");
+  if (!fw && !st["finished"].get<bool>()) lost("only " + std::to_string(pu.frames_done()) + " of " + std::to_string(frames) + " frames finished before the time limit");
   st["data_lost"] = res.data_lost;
   st["losses"] = res.losses;
-  for (int n = 0; n < frames; ++n)
-    if (!disparity[size_t(n)].empty()) res.disparity.push_back(disparity[size_t(n)]);
+  for (auto& [n, m] : disparity) res.disparity.push_back(m);
   return res;
 }
 

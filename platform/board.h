@@ -24,6 +24,9 @@ struct BoardResult {
   std::vector<cv::Mat> disparity;     // raw disparity of each processing-unit frame, read from SRAM
   bool data_lost = false;             // any overflow, underflow, torn frame or bus error
   std::vector<std::string> losses;    // what was lost, one line each
+  bool firmware_failed = false;       // a firmware run whose program did not return 0 in time
+  int firmware_exit = 0;
+  std::string firmware_message;
 };
 
 // Runs the board on a resolved configuration (platform/config.h). Left/right sources come from

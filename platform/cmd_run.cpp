@@ -21,11 +21,14 @@ namespace {
 
 // Exit status of a run that lost data (README.md, docs/stats.md).
 constexpr int kExitDataLost = 4;  // as stereovp contention
+// Exit status of a firmware run whose program failed: returned non-zero or did not return before
+// firmware.time_limit_ms (takes precedence over 4).
+constexpr int kExitFirmwareFailed = 5;
 
 struct RunOptions {
   std::string config, left, right, out = "out";
   std::optional<int> arch, frames, threshold;
-  std::optional<std::string> core;
+  std::optional<std::string> core, firmware;
   std::vector<std::string> sets;
   bool quiet = false;
 };
@@ -47,7 +50,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--arch", o->arch, "Architecture 1..5 (pu.arch)");
   cmd->add_option("--core", o->core, "Processing-unit core: rtl (Verilated) or model (golden) (pu.core)");
   cmd->add_option("--frames", o->frames, "Processing-unit frames to run (frames)");
-  cmd->add_option("--threshold", o->threshold, "Similarity threshold T (pu.threshold)");
+  cmd->add_option("--threshold", o->threshold, "Similarity threshold T (pu.threshold; with firmware: SW[7:0])");
+  cmd->add_option("--firmware", o->firmware, "Run a firmware program from sw/scenarios/ on the board (firmware.program)");
   cmd->add_option("--out", o->out, "Output directory (created)")->capture_default_str();
   cmd->add_option("--set", o->sets, "Configuration override key=value (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "No summary on stdout");
@@ -63,6 +67,7 @@ void add_run_command(CLI::App& app) {
     if (o->core) put("pu.core", *o->core);
     if (o->frames) put("frames", *o->frames);
     if (o->threshold) put("pu.threshold", *o->threshold);
+    if (o->firmware) put("firmware.program", *o->firmware);
     platform::validate_config(cfg);
 
     namespace fs = std::filesystem;
@@ -98,6 +103,10 @@ void add_run_command(CLI::App& app) {
     }
     for (const auto& l : r.losses) std::fprintf(stderr, "stereovp: lost: %s\n", l.c_str());
     if (r.data_lost) command_status() = kExitDataLost;
+    if (r.firmware_failed) {
+      std::fprintf(stderr, "stereovp: error: %s\n", r.firmware_message.c_str());
+      command_status() = kExitFirmwareFailed;
+    }
   });
 }
 

@@ -59,9 +59,18 @@ void CameraModule::run() {
   };
   uint64_t start = 0;  // PIXCLK edge of the frame's first row
   GrayLine line;
+  uint64_t prev_row = 0;
   for (uint64_t frame = 0;; ++frame) {
+    // Register writes up to shortly before FVAL rising belong to this frame: latch them no
+    // earlier than the lookahead the lines are declared with (a skipped frame declares no lines,
+    // so without this wait the next frame's settings would be taken a whole frame early).
+    const uint64_t lead = cfg_.lookahead_lines * 2 * prev_row;
+    if (start > lead) wait_until(clk_.edge(start - lead));
     const D5mGeometry& g = sensor_.begin_frame();  // geometry writes take effect here
+    prev_row = g.row_pixclks;
     ++stats_.frames_started;
+    next_start_ = start + g.frame_pixclks;
+    if (observer_) observer_(frame, clk_.edge(start), clk_.edge(start + uint64_t(g.height) * g.row_pixclks));
     const int lines = g.height / 2;
     // No word of a frame comes before its first B/G2 row: the FIFO may look that far already.
     const uint64_t first_word = CameraInterface::word_edge(start + g.row_pixclks, 0, g.width / 2);
@@ -94,7 +103,9 @@ void CameraModule::run() {
         collect_outcomes();
       }
     } else {
-      ++(skip == Skip::kByDesign ? stats_.frames_dropped_by_design : stats_.frames_skipped_disabled);
+      ++(skip == Skip::kByDesign   ? stats_.frames_dropped_by_design
+         : skip == Skip::kDisabled ? stats_.frames_skipped_disabled
+                                   : stats_.frames_bad_config);
     }
     start += g.frame_pixclks;
     schedule_.declare_until(start - 1);

@@ -27,6 +27,8 @@ struct CameraStats {
   uint64_t frames_captured = 0;          // frames whose words went to the FIFO
   uint64_t frames_dropped_by_design = 0; // skipped: no free frame buffer (not data loss)
   uint64_t frames_skipped_disabled = 0;  // skipped: capture disabled at frame start
+  uint64_t frames_bad_config = 0;        // skipped: capture enabled, but the sensor's settings do
+                                         // not give the board's PIXCLK or the source's window
   uint64_t frames_with_overflow = 0;     // captured frames that lost words at the FIFO
   uint64_t words_written = 0, words_lost = 0;
 };
@@ -47,8 +49,14 @@ class CameraModule : public sc_core::sc_module {
   void attach(mem::AsyncFifo& fifo);
   // Asked at each frame start: capture frame `frame` (0-based count of frames started)?
   // Returns false to skip it; `why` says whether by design (no buffer) or because disabled.
-  enum class Skip { kNone, kByDesign, kDisabled };
+  enum class Skip { kNone, kByDesign, kDisabled, kBadConfig };
   void set_capture_gate(std::function<Skip(uint64_t frame, mem::ps_t t)> g) { gate_ = std::move(g); }
+  // Told at each frame's begin (ahead of time): FVAL rising and falling instants of frame n.
+  void set_frame_observer(std::function<void(uint64_t frame, mem::ps_t start, mem::ps_t end)> f) {
+    observer_ = std::move(f);
+  }
+  // FVAL rising of the next frame not yet begun (no frame event can come before it).
+  mem::ps_t next_frame_start_ps() const { return clk_.edge(next_start_); }
   // Time up to which the memory controller has decided (the gate waits until it passed t).
   void set_controller_time(std::function<mem::ps_t()> f) { controller_time_ = std::move(f); }
   // Edge up to which the FIFO may ask for this camera's words (the controller's step limit).
@@ -72,6 +80,8 @@ class CameraModule : public sc_core::sc_module {
   mem::AsyncFifo* fifo_ = nullptr;
   std::function<Skip(uint64_t, mem::ps_t)> gate_;
   std::function<mem::ps_t()> controller_time_;
+  std::function<void(uint64_t, mem::ps_t, mem::ps_t)> observer_;
+  uint64_t next_start_ = 0;
   // Which captured frame each pushed word belongs to: (first seq, frame) per captured frame.
   std::deque<std::pair<uint64_t, uint64_t>> frame_seq_;
   uint64_t pushed_ = 0, last_lossy_frame_ = ~0ull;

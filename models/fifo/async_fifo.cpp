@@ -123,7 +123,9 @@ bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
       const std::uint64_t h = x.sched->horizon();
       if (h == kNever || c.edge(h + 1) < t_limit)
         throw std::logic_error("fifo " + cfg_.name +
-                               ": producer/consumer schedule not declared ahead of the controller");
+                               ": producer/consumer schedule not declared ahead of the controller (declared through " +
+                               (h == kNever ? std::string("the end") : std::to_string(c.edge(h))) + " ps, asked up to " +
+                               std::to_string(t_limit) + " ps)");
       return false;
     }
     if (e < x.min_edge) throw std::logic_error("fifo " + cfg_.name + ": schedule went backwards");

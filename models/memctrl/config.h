@@ -68,6 +68,13 @@ class AddrGen {
   std::uint32_t frame() const { return frame_; }  // frames completed (= number of the frame in progress)
   bool at_frame_start() const { return line_ == 0 && word_ == 0; }
   void set_base(std::uint32_t base) { c_.base = base; }  // takes effect from the next address
+  // New geometry, restarting at a frame start; the frame count carries on (an abandoned partial
+  // frame keeps its number).
+  void restart(const AddrGenConfig& c) {
+    c_ = c;
+    line_ = word_ = 0;
+  }
+  const AddrGenConfig& config() const { return c_; }
   std::uint32_t base() const { return c_.base; }
   std::uint32_t line() const { return line_; }
   std::uint32_t word() const { return word_; }

@@ -29,6 +29,15 @@ Controller::Controller(const CtrlConfig& cfg, const std::array<AsyncFifo*, kPort
   for (int p = 0; p < kPorts; ++p) gen_[p] = AddrGen(cfg_.ports[p]);
 }
 
+void Controller::enable_port(int p, const AddrGenConfig& geometry) {
+  if (geometry.words_per_line == 0 || geometry.lines_per_frame == 0 || geometry.line_stride < geometry.words_per_line)
+    throw InputError("memctrl: port " + port_name(p) + " geometry needs words_per_line >= 1, lines >= 1 and stride >= words_per_line");
+  AddrGenConfig g = geometry;
+  g.enable = true;
+  cfg_.ports.at(static_cast<std::size_t>(p)) = g;
+  gen_[p].restart(g);
+}
+
 std::uint64_t Controller::max_words(int p) const {
   switch (cfg_.policy) {
     case Policy::kSelfInitiating: return std::numeric_limits<std::uint32_t>::max();

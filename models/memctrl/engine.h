@@ -77,6 +77,13 @@ class Controller {
   // Run until the decision cycle reaches cycle_limit. Records bursts if record_bursts.
   void run(std::uint64_t cycle_limit);
 
+  // Run-time reconfiguration by firmware registers, between steps. Enabling latches the geometry
+  // and restarts the port's address generator at a frame start; disabling stops serving the port
+  // (its FIFO fills or drains on the other side's schedule). InputError on a bad geometry.
+  void enable_port(int p, const AddrGenConfig& geometry);
+  void disable_port(int p) { cfg_.ports.at(static_cast<std::size_t>(p)).enable = false; }
+  void set_policy(Policy policy) { cfg_.policy = policy; }
+
   void set_hooks(int port, PortHooks hooks) { hooks_.at(static_cast<std::size_t>(port)) = std::move(hooks); }
 
   std::uint64_t cycle() const { return cycle_; }

@@ -34,6 +34,16 @@ void MemCtrl::thread() {
   }
 }
 
+void MemCtrl::run_until(ps_t t) {
+  const Clock& clk = engine_.config().clk;
+  const std::uint64_t target = std::min(end_cycle_, clk.at_or_after(t));
+  while (engine_.cycle() < target) {
+    const std::uint64_t limit = std::min(target, step_limit_ ? step_limit_() : kNever);
+    if (limit <= engine_.cycle()) return;
+    engine_.step(limit);
+  }
+}
+
 bool MemCtrl::TlmBackend::transport(tlm::tlm_command cmd, std::uint32_t word_addr, std::uint32_t* data, unsigned n,
                                     bool continues, SramTag tag) {
   tlm::tlm_generic_payload gp;

@@ -36,6 +36,10 @@ class MemCtrl : public sc_core::sc_module {
   // waits (default 0: one wait per step). Every producer/consumer must then be declared at least
   // this far ahead, which the step limit enforces.
   void set_quantum(ps_t q) { quantum_ = q; }
+  // Runs the engine, from the calling thread, until its decision time reaches t (or the step
+  // limit stops it). For register accesses that must see the controller exactly at their time;
+  // safe because this module's own thread only ever waits between steps.
+  void run_until(ps_t t);
   Controller& engine() { return engine_; }
   std::uint64_t waits() const { return waits_; }
   std::uint64_t transactions() const { return backend_.transactions; }

@@ -100,12 +100,13 @@ void PuFifoDriver::cycle() {
   if (c >= 2) in_.rst = false;
   if (!in_.rst && !running_ && !start_high_ && (frame_limit_ == 0 || started_ < frame_limit_) &&
       start_gate_(c, started_)) {
+    const FrameParams fp = frame_params_ ? frame_params_(c, started_) : FrameParams{cfg_.width, cfg_.height, cfg_.threshold};
     in_.start = true;
-    in_.width = uint16_t(cfg_.width);
-    in_.height = uint16_t(cfg_.height);
-    in_.threshold = uint8_t(cfg_.threshold);
+    in_.width = uint16_t(fp.width);
+    in_.height = uint16_t(fp.height);
+    in_.threshold = uint8_t(fp.threshold);
     start_high_ = true;
-    current_ = PuFrameRecord{started_, c, 0, 0};
+    current_ = PuFrameRecord{started_, c, 0, 0, fp.width, fp.height, fp.threshold};
   }
   in_.l_empty = empty_at(left_, l_reads_, c);
   in_.r_empty = empty_at(right_, r_reads_, c);

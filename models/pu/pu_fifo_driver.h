@@ -26,6 +26,7 @@ struct PuFrameRecord {
   uint64_t index = 0;
   uint64_t start_edge = 0, done_edge = 0;  // PU clock edges: start sampled, done first seen
   uint64_t stall_cycles = 0;                // the core's counter at done
+  int width = 0, height = 0, threshold = 0;  // what the core sampled at start
 };
 
 class PuFifoDriver {
@@ -50,6 +51,15 @@ class PuFifoDriver {
   void set_start_gate(std::function<bool(uint64_t edge, uint64_t frame)> g) { start_gate_ = std::move(g); }
   // Threshold for the frames started from now on (firmware changes it between frames).
   void set_threshold(int t) { cfg_.threshold = t; }
+  // Parameters the core samples at the edge a frame starts (firmware registers); default: the
+  // configuration's width/height and the threshold of set_threshold().
+  struct FrameParams {
+    int width, height, threshold;
+  };
+  void set_frame_params(std::function<FrameParams(uint64_t edge, uint64_t frame)> f) { frame_params_ = std::move(f); }
+  // True while a frame is started and not done (or its start is being sampled).
+  bool running() const { return running_ || start_high_; }
+  uint64_t frames_started() const { return started_ + (start_high_ ? 1 : 0); }
   // Called once per finished frame, in the PU's time order.
   void on_frame_done(std::function<void(const PuFrameRecord&)> f) { frame_done_ = std::move(f); }
   // Stop starting frames after this many (0 = no limit).
@@ -80,6 +90,7 @@ class PuFifoDriver {
   std::function<mem::ps_t()> controller_final_;
   std::function<bool(uint64_t, uint64_t)> start_gate_;
   std::function<void(const PuFrameRecord&)> frame_done_;
+  std::function<FrameParams(uint64_t, uint64_t)> frame_params_;
   uint64_t frame_limit_ = 0;
   uint64_t next_edge_ = 0;
   uint64_t l_reads_ = 0, r_reads_ = 0, o_writes_ = 0;

@@ -102,6 +102,18 @@ VgaScanout::VgaScanout(const ScanoutConfig& cfg) : cfg_(cfg), timing_(cfg.timing
     throw InputError("vga: number of disparities D = " + std::to_string(cfg_.num_disparities) +
                      " out of range (2..256; the display scales d by 255/(D-1))");
   if (!cfg_.png_pattern.empty()) cfg_.png_pattern = checked_png_pattern(cfg_.png_pattern);
+  build_luts();
+}
+
+void VgaScanout::set_display(DisplayMode mode, bool false_colour, bool enable) {
+  if (mode == cfg_.mode && false_colour == cfg_.false_colour && enable == enabled_) return;
+  cfg_.mode = mode;
+  cfg_.false_colour = false_colour;
+  enabled_ = enable;
+  build_luts();
+}
+
+void VgaScanout::build_luts() {
   for (unsigned v = 0; v < 256; ++v)
     value_lut_[v] = cfg_.mode == DisplayMode::kDisparity
                         ? cv::saturate_cast<std::uint8_t>(double(v) * 255.0 / double(cfg_.num_disparities - 1))
@@ -112,7 +124,7 @@ VgaScanout::VgaScanout(const ScanoutConfig& cfg) : cfg_(cfg), timing_(cfg.timing
     cv::applyColorMap(values, colours, cv::COLORMAP_JET);
   else
     cv::cvtColor(values, colours, cv::COLOR_GRAY2BGR);
-  for (int v = 0; v < 256; ++v) colour_lut_[v] = colours.at<cv::Vec3b>(0, v);
+  for (int v = 0; v < 256; ++v) colour_lut_[v] = enabled_ ? colours.at<cv::Vec3b>(0, v) : cv::Vec3b(0, 0, 0);
 }
 
 void VgaScanout::attach_to(mem::AsyncFifo& fifo) {
@@ -230,6 +242,10 @@ void VgaScanout::finish_frame() {
   cv::swap(raw_, last_raw_);
   cv::swap(lost_, last_lost_);
   last_index_ = f;
+  if (display_selector_) {
+    const FrameDisplay d = display_selector_(f);
+    set_display(d.mode, d.false_colour, d.enable);
+  }
   if (cfg_.capture_frames.count(f)) {
     cv::Mat img = render(last_raw_, last_lost_);
     if (!cfg_.png_pattern.empty()) {

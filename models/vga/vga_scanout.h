@@ -134,6 +134,16 @@ class VgaScanout : public mem::SideSchedule {
   // Configuration, timing figures and stats in one object (the platform's stats.json "vga" entry).
   nlohmann::json to_json() const;
 
+  // Run-time display control (the VGA registers): mode, false colour and the video enable
+  // (disabled: the monitor shows black, the scan-out still reads). The selector, if set, is asked
+  // once per completed frame before its image is rendered.
+  struct FrameDisplay {
+    DisplayMode mode;
+    bool false_colour, enable;
+  };
+  void set_display(DisplayMode mode, bool false_colour, bool enable);
+  void set_display_selector(std::function<FrameDisplay(std::uint64_t frame)> f) { display_selector_ = std::move(f); }
+
   // The 8-bit display value of raw byte v in the configured mode (before false colour).
   std::uint8_t display_value(std::uint8_t v) const { return value_lut_[v]; }
 
@@ -151,6 +161,9 @@ class VgaScanout : public mem::SideSchedule {
   cv::Mat last_raw_, last_lost_;    // last completed frame
   std::optional<std::uint64_t> last_index_;
   std::map<std::uint64_t, cv::Mat> captures_;
+  void build_luts();
+  std::function<FrameDisplay(std::uint64_t)> display_selector_;
+  bool enabled_ = true;
   std::uint8_t value_lut_[256];
   cv::Vec3b colour_lut_[256];
   ScanoutStats stats_;

@@ -1,0 +1,137 @@
+#include "cpu/firmware_runner.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace stereovp::cpu {
+
+namespace {
+FirmwareRunner* g_current = nullptr;
+ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); }
+sc_core::sc_time ps(ps_t v) { return sc_core::sc_time(static_cast<double>(v), sc_core::SC_PS); }
+}  // namespace
+
+FirmwareRunner::FirmwareRunner(sc_core::sc_module_name name, Entry entry, const Config& cfg, irq::IrqController& irq)
+    : sc_module(name), socket("socket"), entry_(entry), cfg_(cfg), irq_(irq) {
+  tlm_utils::tlm_quantumkeeper::set_global_quantum(cfg_.quantum);
+  qk_.reset();
+  SC_HAS_PROCESS(FirmwareRunner);
+  SC_THREAD(run);
+}
+
+FirmwareRunner* FirmwareRunner::current() { return g_current; }
+
+ps_t FirmwareRunner::local_ps() const { return static_cast<ps_t>(qk_.get_current_time().value()); }
+
+ps_t FirmwareRunner::horizon() const {
+  switch (state_) {
+    case State::kRunning: return local_ps();
+    case State::kSyncing: return resume_ps_;
+    case State::kWaitingIrq:  // it resumes no earlier than now, and no later than its deadline
+      return std::max(now_ps(), std::min(wait_deadline_, irq_.earliest_possible(wait_mask_ & irq_.enable())));
+    case State::kDone: return kNever;
+  }
+  return 0;
+}
+
+void FirmwareRunner::run() {
+  g_current = this;
+  log(1, "firmware " + cfg_.program + " starts");
+  exit_code_ = entry_();
+  sync();
+  finish_ps_ = now_ps();
+  finished_ = true;
+  state_ = State::kDone;
+  log(exit_code_ == 0 ? 1 : 3, "firmware " + cfg_.program + " returned " + std::to_string(exit_code_));
+  g_current = nullptr;
+}
+
+void FirmwareRunner::sync() {
+  ++stats_.syncs;
+  resume_ps_ = local_ps();
+  state_ = State::kSyncing;
+  qk_.sync();  // waits the local offset, then the local time is SystemC time
+  state_ = State::kRunning;
+}
+
+int FirmwareRunner::transport(tlm::tlm_command cmd, std::uint32_t addr, std::uint32_t* data) {
+  tlm::tlm_generic_payload gp;
+  gp.set_command(cmd);
+  gp.set_address(addr);
+  gp.set_data_ptr(reinterpret_cast<unsigned char*>(data));
+  gp.set_data_length(4);
+  gp.set_streaming_width(4);
+  gp.set_byte_enable_ptr(nullptr);
+  gp.set_dmi_allowed(false);
+  gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  sc_core::sc_time delay = qk_.get_local_time();
+  socket->b_transport(gp, delay);
+  qk_.set(delay);
+  if (qk_.need_sync()) sync();
+  if (gp.is_response_error()) {
+    ++stats_.bus_errors;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "bus error (%s) on %s of 0x%05X", gp.get_response_string().c_str(),
+                  cmd == tlm::TLM_READ_COMMAND ? "read" : "write", static_cast<unsigned>(addr));
+    log(0, buf);
+    return -1;
+  }
+  return 0;
+}
+
+int FirmwareRunner::read32(std::uint32_t addr, std::uint32_t* value) {
+  ++stats_.reads;
+  if (cfg_.volatile_read && cfg_.volatile_read(addr)) sync();
+  std::uint32_t v = 0;
+  const int s = transport(tlm::TLM_READ_COMMAND, addr, &v);
+  if (s == 0 && value) *value = v;
+  return s;
+}
+
+int FirmwareRunner::write32(std::uint32_t addr, std::uint32_t value) {
+  ++stats_.writes;
+  sync();
+  return transport(tlm::TLM_WRITE_COMMAND, addr, &value);
+}
+
+std::uint32_t FirmwareRunner::wait_irq(std::uint32_t mask, std::uint32_t timeout_us) {
+  ++stats_.irq_waits;
+  sync();
+  const ps_t deadline = now_ps() + ps_t(timeout_us) * 1000000;
+  for (;;) {
+    std::uint32_t st = 0;
+    if (transport(tlm::TLM_READ_COMMAND, cfg_.irq_status_addr, &st) != 0) return 0;
+    sync();
+    if (st & mask) return st & mask;
+    const ps_t now = now_ps();
+    if (now >= deadline) {
+      ++stats_.irq_timeouts;
+      return 0;
+    }
+    wait_mask_ = mask;
+    wait_deadline_ = deadline;
+    state_ = State::kWaitingIrq;
+    // Wake at the next scheduled event as well: sc_event drops a later notification while an
+    // earlier one is pending, so the event alone can miss it.
+    const ps_t wake = std::min(deadline, irq_.next_event_after(now));
+    wait(ps(wake - now), irq_.event());
+    state_ = State::kRunning;
+    qk_.reset();
+  }
+}
+
+void FirmwareRunner::delay_us(std::uint32_t us) {
+  qk_.inc(ps(ps_t(us) * 1000000));
+  if (qk_.need_sync()) sync();
+}
+
+std::uint64_t FirmwareRunner::time_us() { return local_ps() / 1000000; }
+
+void FirmwareRunner::log(int level, const std::string& msg) {
+  if (level >= 3) ++stats_.errors_logged;
+  char t[32];
+  std::snprintf(t, sizeof t, "[%.3f us] ", static_cast<double>(local_ps()) / 1e6);
+  if (cfg_.log) cfg_.log(level, t + msg);
+}
+
+}  // namespace stereovp::cpu

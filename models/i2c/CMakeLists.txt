@@ -1,0 +1,10 @@
+# Camera configuration path, I2C side: the two-wire bus, the D5M's slave interface and the
+# OpenCores i2c_master core, all plain C++ (the MMIO register block wraps the core).
+add_library(stereovp_i2c STATIC
+  i2c_bus.cpp
+  d5m_i2c_slave.cpp
+  i2c_master.cpp
+)
+target_include_directories(stereovp_i2c PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(stereovp_i2c PUBLIC stereovp_camera)
+target_compile_options(stereovp_i2c PRIVATE ${STEREOVP_WARNINGS})

@@ -1,0 +1,93 @@
+#pragma once
+// The board's firmware side (docs/firmware.md): the MMIO router and one register block per
+// controllable block of the register map (platform/regmap.json), the interrupt controller, the
+// two I2C masters with their buses to the cameras' two-wire slaves, the spare-port copy engine,
+// and the firmware runner executing one scenario from sw/scenarios/.
+//
+// With firmware, the registers -- not the platform's frame-buffer bookkeeping -- decide the
+// frame bases, when the processing unit starts, what it samples, whether the cameras capture and
+// what the monitor shows. Exactness across temporal decoupling rests on two rules:
+//   1. The memory controller never decides beyond the firmware's horizon (the earliest time the
+//      firmware can access the bus next): step_limit() enforces it.
+//   2. A register access that needs the hardware's state at its time first runs the controller
+//      (and with it the lazily clocked processing unit) up to that time: catch_up(t). Values the
+//      hardware samples at an instant (bases, threshold, capture enable, display) keep a write
+//      history and are read for that instant.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "camera/camera_module.h"
+#include "fifo/async_fifo.h"
+#include "golden/arch.h"
+#include "memctrl/memctrl.h"
+#include "pu/pu_module.h"
+#include "sram/ssram.h"
+#include "vga/vga_module.h"
+
+namespace stereovp::platform {
+
+struct FirmwareBoardParts {
+  mem::Ssram& sram;
+  std::array<camera::CameraModule*, 2> cam;
+  std::array<mem::AsyncFifo*, mem::kPorts> fifo;  // W3/R3: the spare ports, driven by the copy engine
+  mem::MemCtrl& memctrl;
+  pu::PuModule& pu;
+  vga::VgaModule& vga;
+  mem::Clock ctrl, puclk;
+  int width, height;
+  const golden::ArchSpec& spec;
+  double pixclk_hz, xclkin_hz;
+  const camera::SensorOptions& sensor_options;
+  uint32_t switches;
+  uint32_t frames;
+};
+
+// Names of the firmware programs linked into stereovp (sw/scenarios/<name>/).
+std::vector<std::string> firmware_programs();
+
+class FirmwareBoard {
+ public:
+  // Builds the MMIO side and installs the hooks on the controller, cameras, PU and VGA.
+  // Throws InputError for an unknown program (the message lists the known ones).
+  FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us);
+  ~FirmwareBoard();
+
+  // Narrows the controller's step limit to the firmware's horizon and notices new FIFO losses
+  // (memory-controller error flags and interrupt). Called before every controller step.
+  uint64_t limit_step(uint64_t limit);
+  // The processing unit finished a frame (its done interrupt).
+  void pu_frame_done(const pu::PuFrameRecord& f);
+  // Base of disparity frame n from PORT2_BASE (recorded with the port's line geometry).
+  uint32_t disparity_base(uint32_t n);
+  // A port's base register as the controller sees it now (VGA frames).
+  uint32_t port_base_now(int port) const;
+
+  // Disparity frames as the PU wrote them: frame n's base, line geometry (for the dump).
+  struct DispFrame {
+    uint32_t base = 0, words_per_line = 0, stride = 0, lines = 0;
+  };
+  DispFrame disparity_frame(uint32_t n) const;
+
+  bool firmware_done() const;
+  int exit_code() const;
+  // Everything the firmware started has finished (the board may stop once the firmware is done).
+  bool quiescent() const;
+  uint64_t torn_frames() const { return torn_frames_; }
+  nlohmann::json stats() const;
+  std::vector<std::string> losses() const;  // bus-visible losses of the firmware side
+  bool failed() const;                       // the firmware did not return 0
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  uint64_t torn_frames_ = 0;
+  friend struct Impl;
+};
+
+}  // namespace stereovp::platform

@@ -1,0 +1,3 @@
+#include "fw_check.h"
+
+int fw_check_failures = 0;
