@@ -106,6 +106,16 @@ TEST(Firmware, boot_capture) {
     EXPECT_EQ(r.stats["pu"]["per_frame"][size_t(n)]["threshold"], 10);
     EXPECT_EQ(differing(disparity(r, n), g), 0) << "frame " << n;
   }
+  // The last monitor frame shows the left camera (VGA.DISPLAY = left, base = a left buffer).
+  const int shown = r.stats["vga"]["frames_shown"].get<int>();
+  char name[32];
+  std::snprintf(name, sizeof name, "vga_%04d.png", shown - 1);
+  cv::Mat monitor = cv::imread((r.out / name).string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(monitor.empty()) << name;
+  EXPECT_EQ(differing(monitor, scene_gray(true)), 0);
+  std::snprintf(name, sizeof name, "vga_%04d.png", shown - 3);
+  EXPECT_GT(differing(cv::imread((r.out / name).string(), cv::IMREAD_GRAYSCALE), scene_gray(true)), 1000)
+      << "before the switch the monitor showed the disparity";
 }
 
 TEST(Firmware, boot_capture_reads_the_threshold_from_the_switches) {

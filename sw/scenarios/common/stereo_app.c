@@ -75,8 +75,17 @@ int stereo_boot(struct stereo_app *app, const struct stereo_boot_opts *opts) {
   struct memctrl_port_cfg d = frame;
   d.base = app->disp_buf[0];
   TRY("disparity port", memctrl_port_setup(MEMCTRL_PORT_DISPARITY, &d));
-  const struct memctrl_port_cfg v = {app->disp_buf[1], 160u, app->stride, 480u};
-  TRY("VGA port", memctrl_port_setup(MEMCTRL_PORT_VGA, &v));
+  /* R2 (VGA) runs from power-up with 160 words per line, stride 160, 480 lines: the layout's
+   * stride. Only its base is set: disabling and re-enabling it while the VGA scans would restart
+   * the address generator with the FIFO still holding up to 32 words of the old stream, and the
+   * monitor would show every later frame shifted by them (the VGA does not realign at VSYNC). */
+  if (app->stride == 160u) {
+    TRY("VGA base", memctrl_set_base(MEMCTRL_PORT_VGA, app->disp_buf[1]));
+  } else {
+    hal_log(HAL_LOG_WARNING, "boot: line stride %u words: reprogramming the VGA port shifts its stream", app->stride);
+    const struct memctrl_port_cfg v = {app->disp_buf[1], 160u, app->stride, 480u};
+    TRY("VGA port", memctrl_port_setup(MEMCTRL_PORT_VGA, &v));
+  }
 
   TRY("PU setup", pu_setup(app->width, app->height, app->threshold));
   TRY("VGA display", vga_set_display(VGA_SOURCE_DISPARITY, false, true));
