@@ -203,7 +203,11 @@ struct FirmwareBoard::Impl {
   void catch_up(ps_t t) {
     p.memctrl.run_until(t);
     pu.advance();
-    if (ctrl_time() > t + p.ctrl.edge(8) - p.ctrl.edge(0)) ++writes_behind;
+    if (ctrl_time() > t + p.ctrl.edge(8) - p.ctrl.edge(0)) {
+      ++writes_behind;
+      log_debug("board", "register access at " + std::to_string(double(t) / 1e6) + " us finds the controller at " +
+                             std::to_string(double(ctrl_time()) / 1e6) + " us");
+    }
   }
 
   void poll_losses() {
