@@ -415,7 +415,7 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     r.frame_ready = [&fb, c](uint32_t n) { return fb.assign(c, n); };
     r.base_of_frame = [&fb, c](uint32_t n) { return fb.read_base(c, n); };
     r.word_read = [&, c](uint32_t addr, uint32_t n, uint64_t e) {
-      const mem::SramTag tag = sram.array().tag(addr);
+      const mem::SramTag tag = addr < mem::SramArray::kWords ? sram.array().tag(addr) : mem::SramTag{};
       if (tag.port != kCamPort[c] || tag.frame != fb.expected_tag(c, n)) {
         auto& chk = pu_checks[n];
         if (chk.torn_words++ == 0) {
@@ -444,7 +444,7 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
       return fw ? fwb->port_base_now(kVgaPort) : fb.display_base(display);
     };
     v.word_read = [&](uint32_t addr, uint32_t, uint64_t) {
-      const mem::SramTag tag = sram.array().tag(addr);
+      const mem::SramTag tag = addr < mem::SramArray::kWords ? sram.array().tag(addr) : mem::SramTag{};
       if (tag.port == mem::SramTag::kNoPort) return;
       if (vga_frame_tag == ~0ull) vga_frame_tag = tag.frame;
       else if (tag.frame != vga_frame_tag && !vga_frame_torn) {

@@ -2,6 +2,7 @@
 #include "board_firmware.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <deque>
 #include <map>
@@ -89,6 +90,7 @@ class CopyEngine {
 
   uint64_t next(uint64_t e, uint64_t off) const {
     const uint64_t h = certain_until();
+    const bool final = h == kNever && !enabled();  // firmware done: no segment can come any more
     for (const Segment& s : segs) {
       const uint64_t first = s.start + off;
       const uint64_t k = e <= first ? 0 : (e - first + s.period - 1) / s.period;
@@ -99,11 +101,11 @@ class CopyEngine {
       }
       return read_edge < h ? first + k * s.period : mem::kNotYetKnown;
     }
-    return mem::kNotYetKnown;
+    return final ? kNever : mem::kNotYetKnown;
   }
   uint64_t horizon() const {
     const uint64_t h = certain_until();
-    return h == 0 ? 0 : h - 1;
+    return h == kNever ? kNever : h == 0 ? 0 : h - 1;
   }
   bool enabled() const { return !segs.empty() && segs.back().stop == kNever; }
 
@@ -176,15 +178,23 @@ struct FirmwareBoard::Impl {
   std::array<History, mem::kPorts> port_base;
   std::array<History, 2> capture;
   History threshold, width, height, continuous, display{rm::kType_vga.regs[0].reset};
-  std::vector<ps_t> releases;  // PU frame n may start from releases[n] (START or continuous)
+  // PU frame n may start from releases[n].t (START, or each frame in continuous mode), with the
+  // WIDTH/HEIGHT checked and latched then.
+  struct Release {
+    ps_t t;
+    int width, height;
+  };
+  std::vector<Release> releases;
   ps_t continuous_since = kNever;
   uint32_t pu_errors = 0, err_sticky = 0;
   std::array<uint64_t, mem::kPorts> seen_loss{};
-  uint64_t writes_behind = 0;
+  uint64_t writes_behind = 0, pu_starts_late = 0;
 
   // Cameras: frame starts and gate outcomes, for counters read at an instant.
+  // Frames as the observer announces them (ahead of time); the gate's decision once taken.
   struct CamFrame {
     ps_t start;
+    bool decided;
     camera::CameraModule::Skip skip;
   };
   std::array<std::vector<CamFrame>, 2> cam_frames;
@@ -198,6 +208,10 @@ struct FirmwareBoard::Impl {
       : self(s), p(parts), engine(parts.memctrl.engine()), pu(parts.pu.driver()) {}
 
   ps_t ctrl_time() const { return p.ctrl.edge(engine.cycle()); }
+
+  static uint64_t frame_end(uint32_t base, const mem::AddrGenConfig& g) {
+    return uint64_t(base) + uint64_t(g.lines_per_frame ? g.lines_per_frame - 1 : 0) * g.line_stride + g.words_per_line;
+  }
 
   // Runs the controller and the PU up to t (register accesses that must see the hardware then).
   void catch_up(ps_t t) {
@@ -234,12 +248,35 @@ struct FirmwareBoard::Impl {
     return n;
   }
   ps_t release_time(uint32_t n) {
-    if (n < releases.size()) return releases[n];
+    if (n < releases.size()) return releases[n].t;
     if (continuous_since != kNever && n == releases.size()) {
-      releases.push_back(continuous_since);
+      // The next frame of continuous mode: checked like a START (a port re-enabled with another
+      // geometry ends continuous mode with ERR_GEOMETRY).
+      if (!geometry_ok()) {
+        continuous_since = kNever;
+        pu_regs.reg("CTRL").set(0);
+        return kNever;
+      }
+      releases.push_back({continuous_since, int(width.last()), int(height.last())});
       return continuous_since;
     }
     return kNever;
+  }
+  // WIDTH/HEIGHT in range and what the PU ports' line geometry holds; else ERR_GEOMETRY.
+  bool geometry_ok() {
+    const uint32_t w = width.last(), h = height.last();
+    const uint32_t wpl = (w + 3) / 4;
+    bool geom = int(w) >= p.spec.window && w <= uint32_t(pu::kPuMaxWidth) && int(h) >= p.spec.window;
+    for (int q : {kPuPort[0], kPuPort[1], kDispPort}) {
+      const auto& g = engine.config().ports[size_t(q)];
+      geom = geom && g.enable && g.words_per_line == wpl && g.lines_per_frame == h;
+    }
+    if (!geom) {
+      pu_errors |= rm::pu::STATUS_ERR_GEOMETRY_MASK;
+      log_warning("pu", "frame refused: WIDTH " + std::to_string(w) + " x HEIGHT " + std::to_string(h) +
+                            " out of range or not the ports' line geometry");
+    }
+    return geom;
   }
   // START / CONTINUOUS checks (regmap: PU.STATUS error bits); true if the PU may run.
   bool pu_checks(ps_t t) {
@@ -250,18 +287,7 @@ struct FirmwareBoard::Impl {
         log_warning("pu", "START refused: port " + mem::port_name(q) + " has no buffer configured (not enabled)");
         return false;
       }
-    const uint32_t wpl = (w + 3) / 4;
-    bool geom = int(w) >= p.spec.window && w <= uint32_t(pu::kPuMaxWidth) && int(h) >= p.spec.window;
-    for (int q : {kPuPort[0], kPuPort[1], kDispPort}) {
-      const auto& g = engine.config().ports[size_t(q)];
-      geom = geom && g.words_per_line == wpl && g.lines_per_frame == h;
-    }
-    if (!geom) {
-      pu_errors |= rm::pu::STATUS_ERR_GEOMETRY_MASK;
-      log_warning("pu", "START refused: WIDTH " + std::to_string(w) + " x HEIGHT " + std::to_string(h) +
-                            " out of range or not the ports' line geometry");
-      return false;
-    }
+    if (!geometry_ok()) return false;
     if (releases.size() > frames_done_by(t) || continuous_since != kNever) {
       pu_errors |= rm::pu::STATUS_ERR_START_BUSY_MASK;
       log_warning("pu", "START refused: a frame is running or about to start");
@@ -281,7 +307,21 @@ struct FirmwareBoard::Impl {
       } else if (!cont && was) {
         continuous_since = kNever;
       }
-      if ((v & rm::pu::CTRL_START_MASK) && !cont && pu_checks(t)) releases.push_back(t);
+      if ((v & rm::pu::CTRL_START_MASK) && (cont || was)) {
+        pu_errors |= rm::pu::STATUS_ERR_START_BUSY_MASK;  // continuous mode releases the frames itself
+        log_warning("pu", "START refused: the processing unit runs in continuous mode");
+      } else if ((v & rm::pu::CTRL_START_MASK) && pu_checks(t)) {
+        releases.push_back({t, int(width.last()), int(height.last())});
+        // The core sees the release through its synchronizer: at the first edge e with
+        // t < edge(e - 3). If the PU was already simulated past that edge (it runs with the
+        // controller's bursts, docs/firmware.md), the frame starts at its next edge: counted.
+        const uint64_t e = p.puclk.at_or_after(t + 1) + 3;
+        if (pu.next_edge() > e && !pu.running()) {
+          ++pu_starts_late;
+          log_debug("board", "PU START at " + std::to_string(double(t) / 1e6) + " us seen " +
+                                 std::to_string(pu.next_edge() - e) + " PU cycles late");
+        }
+      }
       pu_regs.reg("CTRL").set(stored);
       return true;
     });
@@ -290,7 +330,7 @@ struct FirmwareBoard::Impl {
     pu_regs.reg("HEIGHT").on_write([this](uint32_t v, uint32_t, ps_t t) { height.write(t, v); return true; });
     pu_regs.reg("STATUS").on_read([this](ps_t t) {
       catch_up(t);
-      const bool busy = releases.size() > frames_done_by(t);
+      const bool busy = releases.size() > frames_done_by(t) || continuous_since != kNever;
       return (busy ? rm::pu::STATUS_BUSY_MASK : 0u) | pu_errors;
     });
     pu_regs.reg("ERR_CLEAR").on_write([this](uint32_t v, uint32_t, ps_t) {
@@ -323,9 +363,10 @@ struct FirmwareBoard::Impl {
       const ps_t r = release_time(uint32_t(n));
       return r != kNever && r < p.puclk.edge(edge - 3);
     });
-    pu.set_frame_params([this](uint64_t edge, uint64_t) {
+    pu.set_frame_params([this](uint64_t edge, uint64_t n) {
       const ps_t t = p.puclk.edge(edge >= 3 ? edge - 3 : 0);
-      return pu::PuFifoDriver::FrameParams{int(width.at(t)), int(height.at(t)), int(threshold.at(t))};
+      const Release& r = releases.at(size_t(n));
+      return pu::PuFifoDriver::FrameParams{r.width, r.height, int(threshold.at(t))};
     });
     pu.set_frame_limit(0);
     irq.set_predictor(__builtin_ctz(lines::PU_DONE), [this]() -> ps_t {
@@ -376,6 +417,13 @@ struct FirmwareBoard::Impl {
     for (int q = 0; q < mem::kPorts; ++q) {
       const std::string n = "PORT" + std::to_string(q) + "_";
       memctrl_regs.reg(n + "BASE").on_write([this, q](uint32_t v, uint32_t, ps_t t) {
+        // An enabled port's next frame must stay inside the SSRAM with its latched geometry.
+        const auto& g = engine.config().ports[size_t(q)];
+        if (g.enable && frame_end(v, g) > mem::SramArray::kWords) {
+          log_warning("memctrl", "port " + mem::port_name(q) + " BASE " + std::to_string(v) +
+                                     " refused: its frame would leave the SSRAM");
+          return false;
+        }
         port_base[size_t(q)].write(t, v);
         return true;
       });
@@ -392,10 +440,8 @@ struct FirmwareBoard::Impl {
         g.words_per_line = memctrl_regs.reg(n + "WORDS_PER_LINE").value();
         g.line_stride = memctrl_regs.reg(n + "STRIDE").value();
         g.lines_per_frame = memctrl_regs.reg(n + "LINES").value();
-        const uint64_t end = uint64_t(g.base) + uint64_t(g.lines_per_frame ? g.lines_per_frame - 1 : 0) * g.line_stride +
-                             g.words_per_line;
         if (g.words_per_line == 0 || g.lines_per_frame == 0 || g.line_stride < g.words_per_line ||
-            end > mem::SramArray::kWords) {
+            frame_end(g.base, g) > mem::SramArray::kWords) {
           log_warning("memctrl", "port " + mem::port_name(q) + " enable refused: geometry (words/line " +
                                      std::to_string(g.words_per_line) + ", stride " + std::to_string(g.line_stride) +
                                      ", lines " + std::to_string(g.lines_per_frame) + ", base " +
@@ -430,7 +476,7 @@ struct FirmwareBoard::Impl {
       r.frame_ready = [this](uint32_t n) { return release_time(n); };
       r.base_of_frame = [base_at, c](uint32_t) { return base_at(kPuPort[c]); };
       r.word_read = [this, c](uint32_t addr, uint32_t n, uint64_t) {
-        const mem::SramTag tag = p.sram.array().tag(addr);
+        const mem::SramTag tag = addr < mem::SramArray::kWords ? p.sram.array().tag(addr) : mem::SramTag{};
         auto it = first_tag[size_t(c)].find(n);
         if (it == first_tag[size_t(c)].end()) {
           first_tag[size_t(c)][n] = tag;
@@ -467,6 +513,32 @@ struct FirmwareBoard::Impl {
   }
 
   // ---------------------------------------------------------------- cameras and I2C
+  // The capture decision for a frame starting at t (the latest frame begun: its geometry is the
+  // sensor's latched one): capture enable then, and settings the board can take.
+  camera::CameraModule::Skip decide(int c, ps_t t, std::string* why_out) const {
+    using Skip = camera::CameraModule::Skip;
+    if (!capture[size_t(c)].at(t)) return Skip::kDisabled;
+    camera::CameraModule& cam = *p.cam[size_t(c)];
+    std::string why;
+    const double f_hz = camera::pixclk_hz(cam.sensor().registers(), p.xclkin_hz);
+    if (std::abs(f_hz - p.pixclk_hz) > 1.0) {
+      why = "the sensor's PLL gives a PIXCLK of " + std::to_string(f_hz / 1e6) + " MHz, the board runs at " +
+            std::to_string(p.pixclk_hz / 1e6) + " MHz";
+    } else {
+      try {
+        camera::D5mSensor::check_source_fits(cam.geometry(), p.sensor_options, cv::Size(p.width, p.height));
+        const auto& g = cam.geometry();
+        if (g.width / 2 != p.width || g.height / 2 != p.height)
+          why = "the sensor delivers " + std::to_string(g.width / 2) + "x" + std::to_string(g.height / 2) +
+                " gray pixels, the scene is " + std::to_string(p.width) + "x" + std::to_string(p.height);
+      } catch (const InputError& e) {
+        why = e.what();
+      }
+    }
+    if (why_out) *why_out = why;
+    return why.empty() ? Skip::kNone : Skip::kBadConfig;
+  }
+
   void build_cameras() {
     for (int c = 0; c < 2; ++c) {
       const char* side = c == 0 ? "left" : "right";
@@ -478,13 +550,16 @@ struct FirmwareBoard::Impl {
         capture[size_t(c)].write(t, v & rm::camif::CTRL_CAPTURE_MASK);
         return true;
       });
+      // Counters at time t: frames started by t, with the gate's decision, or -- for a frame
+      // that started but whose gate has not run yet -- the decision it will take.
       auto count = [this, c](ps_t t, int what) {
         uint32_t n = 0;
         for (const CamFrame& f : cam_frames[size_t(c)])
           if (f.start <= t) {
+            const auto skip = f.decided ? f.skip : decide(c, f.start, nullptr);
             if (what == 0) ++n;
-            else if (what == 1 && f.skip == camera::CameraModule::Skip::kNone) ++n;
-            else if (what == 2 && f.skip != camera::CameraModule::Skip::kNone) ++n;
+            else if (what == 1 && skip == camera::CameraModule::Skip::kNone) ++n;
+            else if (what == 2 && skip != camera::CameraModule::Skip::kNone) ++n;
           }
         return n;
       };
@@ -505,42 +580,22 @@ struct FirmwareBoard::Impl {
       });
 
       // Capture gate at FVAL rising: the interface's enable, and settings the board can take.
-      cam.set_capture_gate([this, c, &cam](uint64_t f, ps_t t) {
+      cam.set_capture_gate([this, c](uint64_t f, ps_t t) {
         using Skip = camera::CameraModule::Skip;
-        Skip s = Skip::kNone;
-        if (!capture[size_t(c)].at(t)) {
-          s = Skip::kDisabled;
-        } else {
-          std::string why;
-          const double f_hz = camera::pixclk_hz(cam.sensor().registers(), p.xclkin_hz);
-          if (std::abs(f_hz - p.pixclk_hz) > 1.0) {
-            why = "the sensor's PLL gives a PIXCLK of " + std::to_string(f_hz / 1e6) + " MHz, the board runs at " +
-                  std::to_string(p.pixclk_hz / 1e6) + " MHz";
-          } else {
-            try {
-              camera::D5mSensor::check_source_fits(cam.geometry(), p.sensor_options, cv::Size(p.width, p.height));
-              const auto& g = cam.geometry();
-              if (g.width / 2 != p.width || g.height / 2 != p.height)
-                why = "the sensor delivers " + std::to_string(g.width / 2) + "x" + std::to_string(g.height / 2) +
-                      " gray pixels, the scene is " + std::to_string(p.width) + "x" + std::to_string(p.height);
-            } catch (const InputError& e) {
-              why = e.what();
-            }
-          }
-          if (!why.empty()) {
-            s = Skip::kBadConfig;
-            if (why != bad_config_reason[size_t(c)])
-              log_warning(c == 0 ? "camera_left" : "camera_right", "frame " + std::to_string(f) + " not captured: " + why);
-            bad_config_reason[size_t(c)] = why;
-          }
-        }
-        cam_frames[size_t(c)].push_back({t, s});
+        std::string why;
+        const Skip s = decide(c, t, &why);
+        if (s == Skip::kBadConfig && why != bad_config_reason[size_t(c)])
+          log_warning(c == 0 ? "camera_left" : "camera_right", "frame " + std::to_string(f) + " not captured: " + why);
+        bad_config_reason[size_t(c)] = why;
+        auto& frames = cam_frames[size_t(c)];
+        if (f < frames.size()) frames[size_t(f)].decided = true, frames[size_t(f)].skip = s;
         log_debug(c == 0 ? "camera_left" : "camera_right",
                   "frame " + std::to_string(f) + " at " + std::to_string(double(t) / 1e6) + " us: " +
                       (s == Skip::kNone ? "captured" : s == Skip::kDisabled ? "capture off" : "bad settings"));
         return s;
       });
       cam.set_frame_observer([this, c](uint64_t, ps_t start, ps_t end) {
+        cam_frames[size_t(c)].push_back({start, false, camera::CameraModule::Skip::kNone});
         irq.raise(__builtin_ctz(c == 0 ? lines::CAM_LEFT_FRAME_START : lines::CAM_RIGHT_FRAME_START), start);
         irq.raise(__builtin_ctz(c == 0 ? lines::CAM_LEFT_FRAME_END : lines::CAM_RIGHT_FRAME_END), end);
       });
@@ -615,7 +670,7 @@ struct FirmwareBoard::Impl {
     copy.clk = &p.ctrl;
     copy.certain_until = [this]() -> uint64_t {
       const ps_t h = runner ? runner->horizon() : 0;
-      return h == kNever ? kNever - 2 : p.ctrl.at_or_after(h) + kSpareStartCycles;
+      return h == kNever ? kNever : p.ctrl.at_or_after(h) + kSpareStartCycles;
     };
     spare_w = p.fifo[size_t(kSpareW)];
     spare_r = p.fifo[size_t(kSpareR)];
@@ -748,8 +803,13 @@ bool FirmwareBoard::firmware_done() const { return impl_->runner->finished(); }
 int FirmwareBoard::exit_code() const { return impl_->runner->exit_code(); }
 bool FirmwareBoard::failed() const { return !firmware_done() || exit_code() != 0; }
 
-bool FirmwareBoard::quiescent() const {
-  const Impl& m = *impl_;
+bool FirmwareBoard::quiescent() {
+  Impl& m = *impl_;
+  if (m.runner->finished() && m.continuous_since != kNever) {
+    // Nobody is left to stop it: release no further frame (the frame running still finishes).
+    log_warning("pu", "the firmware returned with the processing unit in continuous mode: no further frames");
+    m.continuous_since = kNever;
+  }
   return !m.pu.running() && m.releases.size() <= m.pu.frames_done() && m.continuous_since == kNever;
 }
 
@@ -769,6 +829,7 @@ json FirmwareBoard::stats() const {
   j["irq_timeouts"] = rs.irq_timeouts;
   j["errors_logged"] = rs.errors_logged;
   j["writes_behind_controller"] = m.writes_behind;
+  j["pu_starts_late"] = m.pu_starts_late;
   json blocks = json::object();
   auto put = [&](const std::string& n, const bus::RegisterBlock& b) {
     const auto& s = b.stats();
@@ -788,13 +849,10 @@ json FirmwareBoard::stats() const {
   put("spare", m.spare_regs);
   j["bus"] = {{"transactions", m.router.transactions()}, {"unmapped", m.router.unmapped()}, {"blocks", blocks}};
   json irqs = json::object();
-  for (const auto& f : std::vector<std::pair<const char*, uint32_t>>{
-           {"pu_done", lines::PU_DONE}, {"cam_left_frame_start", lines::CAM_LEFT_FRAME_START},
-           {"cam_left_frame_end", lines::CAM_LEFT_FRAME_END}, {"cam_right_frame_start", lines::CAM_RIGHT_FRAME_START},
-           {"cam_right_frame_end", lines::CAM_RIGHT_FRAME_END}, {"memctrl_error", lines::MEMCTRL_ERROR},
-           {"i2c_left", lines::I2C_LEFT}, {"i2c_right", lines::I2C_RIGHT}}) {
-    const int l = __builtin_ctz(f.second);
-    irqs[f.first] = {{"raised", m.irq.stats().raised[size_t(l)]}, {"overruns", m.irq.stats().overruns[size_t(l)]}};
+  for (const auto& f : rm::kFieldSet_irq_lines) {
+    std::string name = f.name;
+    for (char& ch : name) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    irqs[name] = {{"raised", m.irq.stats().raised[f.lsb]}, {"overruns", m.irq.stats().overruns[f.lsb]}};
   }
   j["irq"] = irqs;
   for (int c = 0; c < 2; ++c) {
@@ -825,9 +883,9 @@ std::vector<std::string> FirmwareBoard::losses() const {
   const Impl& m = *impl_;
   if (m.copy.underruns) v.push_back("spare copy engine: " + std::to_string(m.copy.underruns) + " words due while R3's FIFO was empty");
   if (m.copy.overruns) v.push_back("spare copy engine: " + std::to_string(m.copy.overruns) + " words lost at W3's full FIFO");
-  for (int l = 0; l < irq::kLines; ++l)
-    if (m.irq.stats().overruns[size_t(l)])
-      v.push_back("interrupt line " + std::to_string(l) + ": " + std::to_string(m.irq.stats().overruns[size_t(l)]) +
+  for (const auto& f : rm::kFieldSet_irq_lines)
+    if (m.irq.stats().overruns[f.lsb])
+      v.push_back(std::string("interrupt ") + f.name + ": " + std::to_string(m.irq.stats().overruns[f.lsb]) +
                   " events while still pending");
   return v;
 }

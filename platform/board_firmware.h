@@ -77,7 +77,7 @@ class FirmwareBoard {
   bool firmware_done() const;
   int exit_code() const;
   // Everything the firmware started has finished (the board may stop once the firmware is done).
-  bool quiescent() const;
+  bool quiescent();
   uint64_t torn_frames() const { return torn_frames_; }
   nlohmann::json stats() const;
   std::vector<std::string> losses() const;  // bus-visible losses of the firmware side

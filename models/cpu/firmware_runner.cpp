@@ -27,7 +27,9 @@ ps_t FirmwareRunner::horizon() const {
   switch (state_) {
     case State::kRunning: return local_ps();
     case State::kSyncing: return resume_ps_;
-    case State::kWaitingIrq:  // it resumes no earlier than now, and no later than its deadline
+    case State::kWaitingIrq:
+      // It resumes its bus accesses when a line of its mask is set, at its deadline at the
+      // latest, and never before now (other events wake the thread but cause no access).
       return std::max(now_ps(), std::min(wait_deadline_, irq_.earliest_possible(wait_mask_ & irq_.enable())));
     case State::kDone: return kNever;
   }
@@ -103,20 +105,24 @@ std::uint32_t FirmwareRunner::wait_irq(std::uint32_t mask, std::uint32_t timeout
     if (transport(tlm::TLM_READ_COMMAND, cfg_.irq_status_addr, &st) != 0) return 0;
     sync();
     if (st & mask) return st & mask;
-    const ps_t now = now_ps();
-    if (now >= deadline) {
+    if (now_ps() >= deadline) {
       ++stats_.irq_timeouts;
       return 0;
     }
+    // Sleep without bus traffic until a line of the mask is set or the deadline. The interrupt
+    // controller is asked directly first: an event latched since the status read, or raised
+    // late for a time already past while this thread was synchronising, notified nobody.
     wait_mask_ = mask;
     wait_deadline_ = deadline;
-    state_ = State::kWaitingIrq;
-    // Wake at the next scheduled event as well: sc_event drops a later notification while an
-    // earlier one is pending, so the event alone can miss it.
-    const ps_t wake = std::min(deadline, irq_.next_event_after(now));
-    wait(ps(wake - now), irq_.event());
-    state_ = State::kRunning;
-    qk_.reset();
+    for (ps_t now = now_ps(); now < deadline && !(irq_.status_at(now) & mask); now = now_ps()) {
+      state_ = State::kWaitingIrq;
+      // Wake at the next scheduled event as well: sc_event drops a later notification while an
+      // earlier one is pending, so the event alone can miss it.
+      const ps_t wake = std::min(deadline, irq_.next_event_after(now));
+      wait(ps(wake - now), irq_.event());
+      state_ = State::kRunning;
+      qk_.reset();
+    }
   }
 }
 

@@ -36,24 +36,28 @@
 
 #include "i2c/i2c_bus.h"
 
+#include "regmap_gen.h"
+
 namespace stereovp::i2c {
 
 using ps_t = uint64_t;
 
 namespace bits {
-constexpr uint32_t kCtrlEn = 1u << 7;
-constexpr uint32_t kCtrlIen = 1u << 6;
-constexpr uint32_t kCmdSta = 1u << 7;
-constexpr uint32_t kCmdSto = 1u << 6;
-constexpr uint32_t kCmdRd = 1u << 5;
-constexpr uint32_t kCmdWr = 1u << 4;
-constexpr uint32_t kCmdAck = 1u << 3;  // on a read: 1 = answer NACK
-constexpr uint32_t kCmdIack = 1u << 0;
-constexpr uint32_t kStatusRxAck = 1u << 7;
-constexpr uint32_t kStatusBusy = 1u << 6;
-constexpr uint32_t kStatusAl = 1u << 5;
-constexpr uint32_t kStatusTip = 1u << 1;
-constexpr uint32_t kStatusIf = 1u << 0;
+// The register map's field masks (platform/regmap.json, block type "i2c").
+namespace rm = regmap::i2c;
+constexpr uint32_t kCtrlEn = rm::CTRL_EN_MASK;
+constexpr uint32_t kCtrlIen = rm::CTRL_IEN_MASK;
+constexpr uint32_t kCmdSta = rm::CMD_STA_MASK;
+constexpr uint32_t kCmdSto = rm::CMD_STO_MASK;
+constexpr uint32_t kCmdRd = rm::CMD_RD_MASK;
+constexpr uint32_t kCmdWr = rm::CMD_WR_MASK;
+constexpr uint32_t kCmdAck = rm::CMD_ACK_MASK;  // on a read: 1 = answer NACK
+constexpr uint32_t kCmdIack = rm::CMD_IACK_MASK;
+constexpr uint32_t kStatusRxAck = rm::STATUS_RXACK_MASK;
+constexpr uint32_t kStatusBusy = rm::STATUS_BUSY_MASK;
+constexpr uint32_t kStatusAl = rm::STATUS_AL_MASK;
+constexpr uint32_t kStatusTip = rm::STATUS_TIP_MASK;
+constexpr uint32_t kStatusIf = rm::STATUS_IF_MASK;
 }  // namespace bits
 
 class I2cMasterCore {

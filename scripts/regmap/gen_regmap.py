@@ -66,7 +66,8 @@ def load(path):
                 fl.append({"name": fd["name"], "lsb": lo, "width": w, "mask": mask, "doc": fd.get("doc", "")})
             width = num(r.get("width", 32), f"{what}.width")
             implemented = used if fl else (0xFFFFFFFF if width == 32 else (1 << width) - 1)
-            reset = num(r.get("reset", 0), f"{what}.reset")
+            # "version": the map's own version (BOARD.VERSION), so it is written down once.
+            reset = num(doc["version"] if r.get("reset") == "version" else r.get("reset", 0), f"{what}.reset")
             if reset & ~implemented & 0xFFFFFFFF:
                 raise MapError(f"{what}: reset 0x{reset:X} sets bits outside its fields/width")
             if offset % 4 or offset >= block_size:
@@ -162,6 +163,11 @@ def gen_cxx(m):
         o.append(f"inline constexpr std::uint32_t k{''.join(w.capitalize() for w in b['name'].split('_'))}Base = 0x{b['base']:05X}u;")
     sets = m["field_sets"]
     for sname, fields in sets.items():
+        o.append(f"inline constexpr FieldDesc kFieldSet_{sname}[] = {{")
+        for fd in fields:
+            lo, w = parse_bits(fd["bits"], sname)
+            o.append(f"    {{{cstr(fd['name'])}, {lo}, {w}, {cstr(fd.get('doc', ''))}}},")
+        o.append("};")
         o.append(f"namespace {sname} {{")
         for fd in fields:
             lo, w = parse_bits(fd["bits"], sname)

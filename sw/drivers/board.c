@@ -8,7 +8,7 @@ int board_check_id(void) {
   uint32_t id, version;
   DRV_TRY(drv_read(BOARD(SVP_BOARD_ID), &id));
   DRV_TRY(drv_read(BOARD(SVP_BOARD_VERSION), &version));
-  if (id != SVP_BOARD_ID_RESET || BOARD_VERSION_MAJOR(version) != BOARD_VERSION_MAJOR(SVP_REGMAP_VERSION))
+  if (id != SVP_BOARD_ID_RESET || DRV_FIELD_GET(version, SVP_BOARD_VERSION_MAJOR) != DRV_FIELD_GET(SVP_REGMAP_VERSION, SVP_BOARD_VERSION_MAJOR))
     return DRV_ERR_HW;
   return DRV_OK;
 }

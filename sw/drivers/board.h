@@ -11,8 +11,6 @@
 extern "C" {
 #endif
 
-/* Major version of a VERSION value (31:16; the regmap declares no field for it). */
-#define BOARD_VERSION_MAJOR(v) ((uint32_t)(v) >> 16)
 
 /* DRV_ERR_HW unless ID reads "SVP1" and VERSION's major is this header's. */
 int board_check_id(void);

@@ -33,6 +33,8 @@ struct Seen {
   uint64_t horizon_while_waiting = 0;
   int bus_error = 0;
   int reads = 0;
+  uint64_t race_event_ps = 0, race_wake_ps = 0;
+  uint32_t race_lines = 0;
 };
 Seen seen;
 irq::IrqController* g_irq = nullptr;
@@ -60,6 +62,12 @@ int program() {
   seen.timeout_lines = hal_wait_irq(rm::irq_lines::PU_DONE, 50);
   seen.timeout_wake_ps = now_ps();
   seen.bus_error = hal_read32(0x7F000u, &v) == HAL_BUS_ERROR;
+  // An event that lands between the wait's status read and the end of its synchronisation.
+  hal_write32(rm::kIrqBase + rm::irq::ACK, ~0u);  // synchronised: SystemC time is the write's
+  seen.race_event_ps = now_ps() + 70'000;         // +40 ns sync, +20 ns status read, +10 ns
+  g_irq->raise(0, seen.race_event_ps);
+  seen.race_lines = hal_wait_irq(rm::irq_lines::PU_DONE, 1000);
+  seen.race_wake_ps = now_ps();
   return 7;
 }
 
@@ -119,6 +127,8 @@ TEST(FirmwareRunner, TimingContract) {
   EXPECT_GE(seen.timeout_wake_ps, seen.wake_ps[2] + 50'000'000u);
   EXPECT_LE(seen.timeout_wake_ps, seen.wake_ps[2] + 50'200'000u);
   EXPECT_EQ(seen.bus_error, 1);
+  EXPECT_EQ(seen.race_lines, rm::irq_lines::PU_DONE);
+  EXPECT_LE(seen.race_wake_ps, seen.race_event_ps + 100'000u) << "an event inside the status read's window was missed";
   EXPECT_EQ(b.runner.stats().bus_errors, 1u);
   EXPECT_EQ(b.runner.stats().irq_timeouts, 1u);
   EXPECT_EQ(b.runner.horizon(), cpu::kNever);

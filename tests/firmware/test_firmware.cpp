@@ -163,6 +163,22 @@ TEST(Firmware, double_buffer_single_buffer_layout_tears) {
   EXPECT_GT(r.stats["pu"]["torn_frames"].get<int>(), 0);
 }
 
+TEST(Firmware, continuous) {
+  const FwRun r = run_firmware("continuous", "--frames 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.stats["pu"]["frames"], 3);
+  EXPECT_EQ(r.stats["pu"]["torn_frames"], 0);
+  // Back to back: each frame starts right after the previous one is done.
+  const json& f = r.stats["pu"]["per_frame"];
+  for (int n = 1; n < 3; ++n) {
+    const double gap_us = f[size_t(n)]["start_us"].get<double>() - f[size_t(n - 1)]["start_us"].get<double>() -
+                          f[size_t(n - 1)]["cycles"].get<double>() / 10.0;
+    EXPECT_LT(gap_us, 2.0) << "frame " << n;
+  }
+  const cv::Mat g = golden(10);
+  for (int n = 0; n < 3; ++n) EXPECT_EQ(differing(disparity(r, n), g), 0) << "frame " << n;
+}
+
 TEST(Firmware, error_paths) {
   const FwRun r = run_firmware("error_paths");
   ASSERT_EQ(r.status, 0) << r.output;
@@ -181,7 +197,11 @@ TEST(Firmware, spare_port_traffic_finds_where_loss_begins) {
   // The firmware drives the memory past its budget on purpose: data is lost, the firmware passes.
   ASSERT_EQ(r.status, kExitDataLost) << r.output;
   EXPECT_EQ(r.stats["firmware"]["exit_code"], 0);
-  EXPECT_NE(r.output.find("loss begins at PERIOD"), std::string::npos) << r.output;
+  // Measured (docs/firmware.md): clean with a copy word every 32 controller cycles, loss at 16.
+  EXPECT_NE(r.output.find("spare_port_traffic: clean at PERIOD 32, loss at PERIOD 16"), std::string::npos) << r.output;
+  EXPECT_GT(r.stats["ports"]["camera_left"]["fifo"]["overflow"]["count"].get<int>() +
+                r.stats["ports"]["camera_right"]["fifo"]["overflow"]["count"].get<int>(),
+            0);
   EXPECT_GT(r.stats["firmware"]["spare"]["writes"].get<int>(), 10000);
 }
 

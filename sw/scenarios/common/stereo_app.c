@@ -90,7 +90,6 @@ int stereo_boot(struct stereo_app *app, const struct stereo_boot_opts *opts) {
   TRY("PU setup", pu_setup(app->width, app->height, app->threshold));
   TRY("VGA display", vga_set_display(VGA_SOURCE_DISPARITY, false, true));
   TRY("interrupts", irq_ack(IRQ_ALL_LINES));
-  TRY("interrupts", irq_enable(SVP_IRQ_LINES_PU_DONE | kFrameEnd[0] | kFrameEnd[1]));
   app->pu_busy = false;
   app->pu_started = app->pu_done = 0;
   return DRV_OK;
@@ -163,6 +162,8 @@ int stereo_stream(struct stereo_app *app, uint32_t frames, stereo_hook before_st
     TRY("capture on", camif_capture((unsigned)c, true));
   }
   const uint32_t mask = SVP_IRQ_LINES_PU_DONE | kFrameEnd[0] | kFrameEnd[1];
+  TRY("interrupts", irq_ack(mask));
+  TRY("interrupts", irq_enable(mask));
   while (app->pu_done < frames) {
     if (!app->pu_busy && app->pu_started < frames && app->complete[0] >= 0 && app->complete[1] >= 0) {
       const int rc = start_pu(app, before_start, ctx);
@@ -188,6 +189,8 @@ int stereo_stream(struct stereo_app *app, uint32_t frames, stereo_hook before_st
       if (rc != DRV_OK) return rc;
     }
   }
+  /* Nobody handles these lines until the next stream: disabled, their events are no overruns. */
+  TRY("interrupts", irq_disable(mask));
   return DRV_OK;
 }
 

@@ -38,6 +38,13 @@ int scenario_error_paths(void) {
   FW_CHECK(hal_write32(SVP_MEMCTRL_BASE + SVP_MEMCTRL_PORT_CTRL(p), SVP_MEMCTRL_PORT_CTRL_ENABLE_MASK) == HAL_BUS_ERROR,
            "enabling a port beyond the SSRAM not refused");
   FW_CHECK(hal_read32(SVP_MEMCTRL_BASE + SVP_MEMCTRL_PORT_CTRL(p), &v) == HAL_OK && v == 0u, "port enabled anyway");
+  /* Nor can an enabled port get a base that puts its next frame outside. */
+  const struct memctrl_port_cfg ok = {0u, 160u, 160u, 10u};
+  FW_CHECK(memctrl_port_setup(p, &ok) == DRV_OK, "spare port setup");
+  FW_CHECK(hal_write32(SVP_MEMCTRL_BASE + SVP_MEMCTRL_PORT_BASE(p), 0x7FFF0u) == HAL_BUS_ERROR,
+           "a base beyond the SSRAM accepted for an enabled port");
+  FW_CHECK(hal_read32(SVP_MEMCTRL_BASE + SVP_MEMCTRL_PORT_BASE(p), &v) == HAL_OK && v == 0u, "BASE changed to 0x%X", v);
+  FW_CHECK(memctrl_port_disable(p) == DRV_OK, "disable");
 
   /* I2C: absent device, unimplemented sensor register, and the real sensor answering. */
   FW_REQUIRE(i2c_init(SVP_I2C_LEFT_BASE, 100000u) == DRV_OK, "i2c init");
