@@ -44,6 +44,8 @@ AsyncFifo::AsyncFifo(const Config& cfg) : cfg_(cfg) {
     throw InputError("fifo " + cfg.name + ": width " + std::to_string(cfg.width) + " must be 1..32");
   if (cfg.wclk.hz == 0 || cfg.rclk.hz == 0)
     throw InputError("fifo " + cfg.name + ": clock frequency must be > 0");
+  edge_[kWrite] = EdgeCalc(cfg.wclk);
+  edge_[kRead] = EdgeCalc(cfg.rclk);
   mask_ = cfg.width == 32 ? 0xffffffffu : ((1u << cfg.width) - 1u);
   mem_.assign(cfg.depth, 0);
 }
@@ -56,18 +58,18 @@ void AsyncFifo::attach(Side s, SideSchedule* sched) {
 }
 
 std::uint64_t AsyncFifo::own_count(Side s, std::int64_t k) const {
-  return log_[s].count_le(clock(s).edge(static_cast<std::uint64_t>(k)));
+  return log_[s].count_le(edge(s, static_cast<std::uint64_t>(k)));
 }
 
 std::uint64_t AsyncFifo::other_sync_count(Side s, std::int64_t k, int lag) const {
   if (k < lag) return 0;  // synchronizer flops still hold their reset value
-  return log_[1 - s].count_lt(clock(s).edge(static_cast<std::uint64_t>(k - lag)));
+  return log_[1 - s].count_lt(edge(s, static_cast<std::uint64_t>(k - lag)));
 }
 
 bool AsyncFifo::flag_after(Side s, std::int64_t k) {
   if (k < 0) return s == kRead;  // reset: empty, not full
   const Side o = static_cast<Side>(1 - s);
-  if (ext_[o].sched && k >= 2) advance_attached_to(clock(s).edge(static_cast<std::uint64_t>(k - 2)));
+  if (ext_[o].sched && k >= 2) advance_attached_to(edge(s, static_cast<std::uint64_t>(k - 2)));
   const std::uint64_t own = own_count(s, k), other = other_sync_count(s, k, 2);
   return s == kWrite ? own - other == cfg_.depth : own == other;
 }
@@ -75,7 +77,7 @@ bool AsyncFifo::flag_after(Side s, std::int64_t k) {
 unsigned AsyncFifo::level_after(Side s, std::int64_t k) {
   if (k < 0) return 0;
   const Side o = static_cast<Side>(1 - s);
-  if (ext_[o].sched && k >= 1) advance_attached_to(clock(s).edge(static_cast<std::uint64_t>(k - 1)));
+  if (ext_[o].sched && k >= 1) advance_attached_to(edge(s, static_cast<std::uint64_t>(k - 1)));
   const std::uint64_t own = own_count(s, k), other = other_sync_count(s, k, 1);
   return static_cast<unsigned>(s == kWrite ? own - other : other - own);
 }
@@ -86,7 +88,7 @@ unsigned AsyncFifo::wlevel_after(std::int64_t k) { return level_after(kWrite, k)
 unsigned AsyncFifo::rlevel_after(std::int64_t i) { return level_after(kRead, i); }
 
 void AsyncFifo::accept(Side s, std::uint64_t k, std::uint32_t in, std::uint32_t* out) {
-  const ps_t t = clock(s).edge(k);
+  const ps_t t = edge(s, k);
   if (s == kWrite) {
     mem_[w_total() % cfg_.depth] = in & mask_;
     log_[kWrite].t.push_back(t);
@@ -132,7 +134,7 @@ bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
     x.next = e;
     x.have_next = true;
   }
-  const ps_t te = c.edge(x.next);
+  const ps_t te = edge(s, x.next);
   if (te >= t_limit) return false;
   const bool blocked = flag_after(s, static_cast<std::int64_t>(x.next) - 1);
   if (!blocked) {
@@ -177,11 +179,11 @@ bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
   if (ext_[kWrite].sched) throw std::logic_error("AsyncFifo: write side is attached to a schedule");
   if (static_cast<std::int64_t>(k) <= last_direct_edge_[kWrite])
     throw std::logic_error("AsyncFifo: write edges must increase");
-  const ps_t t = cfg_.wclk.edge(k);
+  const ps_t t = edge(kWrite, k);
   // Causality: an attached reader already evaluated at edge j saw W(< tr(j-3)); a new write
   // before that instant would have changed its outcome.
   const Ext& r = ext_[kRead];
-  if (r.sched && r.min_edge >= 4 && t < cfg_.rclk.edge(r.min_edge - 1 - 3))
+  if (r.sched && r.min_edge >= 4 && t < edge(kRead, r.min_edge - 1 - 3))
     throw std::logic_error("fifo " + cfg_.name + ": write behind the evaluated reader (causality)");
   last_direct_edge_[kWrite] = static_cast<std::int64_t>(k);
   last_direct_ps_[kWrite] = t;
@@ -197,9 +199,9 @@ bool AsyncFifo::read_edge(std::uint64_t i, std::uint32_t* data) {
   if (ext_[kRead].sched) throw std::logic_error("AsyncFifo: read side is attached to a schedule");
   if (static_cast<std::int64_t>(i) <= last_direct_edge_[kRead])
     throw std::logic_error("AsyncFifo: read edges must increase");
-  const ps_t t = cfg_.rclk.edge(i);
+  const ps_t t = edge(kRead, i);
   const Ext& w = ext_[kWrite];
-  if (w.sched && w.min_edge >= 4 && t < cfg_.wclk.edge(w.min_edge - 1 - 3))
+  if (w.sched && w.min_edge >= 4 && t < edge(kWrite, w.min_edge - 1 - 3))
     throw std::logic_error("fifo " + cfg_.name + ": read behind the evaluated writer (causality)");
   last_direct_edge_[kRead] = static_cast<std::int64_t>(i);
   last_direct_ps_[kRead] = t;

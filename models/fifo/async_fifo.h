@@ -127,7 +127,10 @@ class AsyncFifo {
   void accept(Side s, std::uint64_t k, std::uint32_t in, std::uint32_t* out);
   void maybe_gc();
 
+  ps_t edge(Side s, std::uint64_t k) const { return edge_[s].edge(k); }
+
   Config cfg_;
+  EdgeCalc edge_[2];  // cfg_.wclk, cfg_.rclk
   std::uint32_t mask_;
   std::vector<std::uint32_t> mem_;
   Log log_[2];

@@ -30,6 +30,10 @@ struct Clock {
   // Index of the first edge at or after time t.
   std::uint64_t at_or_after(ps_t t) const {
     if (t <= phase_ps) return 0;
+    // ceil(d * hz / 1e12); in 64 bits (a division by a constant) unless the product overflows.
+    std::uint64_t m = 0;
+    if (!__builtin_mul_overflow(t - phase_ps, hz, &m) && m <= kNever - kPsPerSecond)
+      return (m + kPsPerSecond - 1) / kPsPerSecond;
     const unsigned __int128 d = t - phase_ps;
     return static_cast<std::uint64_t>((d * hz + kPsPerSecond - 1) / kPsPerSecond);
   }
@@ -37,6 +41,27 @@ struct Clock {
   std::uint64_t after(ps_t t) const { return at_or_after(t + 1); }
   double period_ns() const { return 1e9 / static_cast<double>(hz); }
   double mhz_value() const { return static_cast<double>(hz) / 1e6; }
+};
+
+// Clock::edge with its divisions by hz done once, for the hot paths (FIFO flags, PU driver):
+// the same value bit for bit (tests/fifo compares them). Built from a clock that no longer changes.
+class EdgeCalc {
+ public:
+  EdgeCalc() = default;
+  explicit EdgeCalc(const Clock& c)
+      : c_(c), a_(c.hz ? kPsPerSecond / c.hz : 0), b_(c.hz ? kPsPerSecond % c.hz : 0),
+        fast_(c.hz != 0 && c.hz < (1ull << 32)) {}
+  ps_t edge(std::uint64_t k) const {
+    // Clock::edge with q = 0, r = k (k < hz): k * a < 1e12 and k * b < 2^64.
+    if (fast_ && k < c_.hz) return c_.phase_ps + k * a_ + (b_ ? (k * b_) / c_.hz : 0);
+    return c_.edge(k);
+  }
+  const Clock& clock() const { return c_; }
+
+ private:
+  Clock c_;
+  std::uint64_t a_ = 0, b_ = 0;
+  bool fast_ = false;
 };
 
 inline Clock Clock::mhz(double f_mhz, ps_t phase) {

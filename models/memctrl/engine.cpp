@@ -9,7 +9,7 @@
 namespace stereovp::mem {
 
 Controller::Controller(const CtrlConfig& cfg, const std::array<AsyncFifo*, kPorts>& fifos, MemBackend* mem)
-    : cfg_(cfg), fifos_(fifos), mem_(mem) {
+    : cfg_(cfg), clk_(cfg.clk), fifos_(fifos), mem_(mem) {
   bool any = false;
   for (int p = 0; p < kPorts; ++p) {
     AsyncFifo* f = fifos_[p];
@@ -115,7 +115,7 @@ std::uint64_t Controller::earliest_work(int p, std::uint64_t from, std::uint64_t
     }
   }
   if (n <= 0) throw std::logic_error("memctrl: earliest_work on a port whose condition already holds");
-  const ps_t t_limit = cfg_.clk.edge(limit);
+  const ps_t t_limit = clk_.edge(limit);
   const ps_t tn = f->attached_accept_time(static_cast<std::uint64_t>(n), t_limit);
   if (tn == kNever) return kNever;
   const std::uint64_t x = std::max(from, cfg_.clk.after(tn) + lag);

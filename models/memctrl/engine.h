@@ -106,6 +106,7 @@ class Controller {
   void account(const BurstRecord& r);
 
   CtrlConfig cfg_;
+  EdgeCalc clk_;  // cfg_.clk (never reconfigured)
   std::array<AsyncFifo*, kPorts> fifos_;
   MemBackend* mem_;
   std::array<AddrGen, kPorts> gen_;

@@ -49,7 +49,7 @@ class PuFifoDriver::Side : public mem::SideSchedule {
 };
 
 PuFifoDriver::PuFifoDriver(const Config& cfg, AsyncFifo* left, AsyncFifo* right, AsyncFifo* out)
-    : cfg_(cfg), left_(left), right_(right), out_(out), core_(make_pu_core(cfg.arch, cfg.core)) {
+    : cfg_(cfg), edge_(cfg.clk), left_(left), right_(right), out_(out), core_(make_pu_core(cfg.arch, cfg.core)) {
   if (!left || !right || !out) throw std::invalid_argument("PU driver needs three FIFOs");
   for (AsyncFifo* f : {left, right})
     if (f->clock(AsyncFifo::kRead).hz != cfg.clk.hz || f->clock(AsyncFifo::kRead).phase_ps != cfg.clk.phase_ps)
@@ -74,16 +74,17 @@ PuFifoDriver::~PuFifoDriver() = default;
 
 // Flags as the core sees them at edge c (the registered flags after edge c-1), in the FIFO's
 // closed form (async_fifo.h): empty iff own reads == writes synchronized, i.e. before t(c-3);
-// full iff own writes - reads before t(c-3) == depth.
-bool PuFifoDriver::empty_at(AsyncFifo* f, uint64_t reads, uint64_t c) const {
+// full iff own writes - reads before t(c-3) == depth. sync_ps = t(c-3), kNever for c < 3 (reset
+// synchronizers: nothing seen yet).
+bool PuFifoDriver::empty_at(AsyncFifo* f, uint64_t reads, uint64_t c, ps_t sync_ps) const {
   if (c == 0) return true;
-  const uint64_t w = c >= 3 ? f->count_before(AsyncFifo::kWrite, cfg_.clk.edge(c - 3)) : 0;
+  const uint64_t w = sync_ps != mem::kNever ? f->count_before(AsyncFifo::kWrite, sync_ps) : 0;
   return reads == w;
 }
 
-bool PuFifoDriver::full_at(AsyncFifo* f, uint64_t writes, uint64_t c) const {
+bool PuFifoDriver::full_at(AsyncFifo* f, uint64_t writes, uint64_t c, ps_t sync_ps) const {
   if (c == 0) return false;
-  const uint64_t r = c >= 3 ? f->count_before(AsyncFifo::kRead, cfg_.clk.edge(c - 3)) : 0;
+  const uint64_t r = sync_ps != mem::kNever ? f->count_before(AsyncFifo::kRead, sync_ps) : 0;
   return writes - r == f->config().depth;
 }
 
@@ -108,9 +109,10 @@ void PuFifoDriver::cycle() {
     start_high_ = true;
     current_ = PuFrameRecord{started_, c, 0, 0, fp.width, fp.height, fp.threshold};
   }
-  in_.l_empty = empty_at(left_, l_reads_, c);
-  in_.r_empty = empty_at(right_, r_reads_, c);
-  in_.o_full = full_at(out_, o_writes_, c);
+  const ps_t sync_ps = c >= 3 ? edge_.edge(c - 3) : mem::kNever;  // one edge time for all three FIFOs
+  in_.l_empty = empty_at(left_, l_reads_, c, sync_ps);
+  in_.r_empty = empty_at(right_, r_reads_, c, sync_ps);
+  in_.o_full = full_at(out_, o_writes_, c, sync_ps);
   in_.l_rdata = in_.l_empty ? 0 : left_->word(l_reads_);
   in_.r_rdata = in_.r_empty ? 0 : right_->word(r_reads_);
   core_->set_inputs(in_);

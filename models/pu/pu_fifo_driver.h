@@ -80,10 +80,11 @@ class PuFifoDriver {
   class Side;
   void cycle();
   uint64_t safe_edge_limit();  // first edge that may not be simulated yet
-  bool empty_at(mem::AsyncFifo* f, uint64_t reads, uint64_t c) const;
-  bool full_at(mem::AsyncFifo* f, uint64_t writes, uint64_t c) const;
+  bool empty_at(mem::AsyncFifo* f, uint64_t reads, uint64_t c, mem::ps_t sync_ps) const;
+  bool full_at(mem::AsyncFifo* f, uint64_t writes, uint64_t c, mem::ps_t sync_ps) const;
 
   Config cfg_;
+  mem::EdgeCalc edge_;  // cfg_.clk (fixed)
   mem::AsyncFifo *left_, *right_, *out_;
   std::unique_ptr<PuCore> core_;
   std::unique_ptr<Side> left_side_, right_side_, out_side_;

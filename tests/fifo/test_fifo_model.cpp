@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <initializer_list>
+#include <vector>
 
 #include "fifo/async_fifo.h"
 #include "fifo/clock.h"
@@ -28,6 +29,35 @@ TEST(Clock, FastEdgeEqualsWideArithmetic) {
     for (std::uint64_t k : std::initializer_list<std::uint64_t>{0, 1, 12345, hz - 1, hz, hz + 1, 987654321, 123456789012}) {
       const std::uint64_t wide = 17 + static_cast<std::uint64_t>((static_cast<unsigned __int128>(k) * kPsPerSecond) / hz);
       EXPECT_EQ(c.edge(k), wide) << hz << " " << k;
+    }
+  }
+}
+
+// EdgeCalc (precomputed divisions) and at_or_after's 64-bit path against wide arithmetic, on
+// random edges and times of random and board clocks, across the fast/fallback boundaries.
+TEST(Clock, EdgeCalcAndAtOrAfterEqualWideArithmetic) {
+  std::uint64_t x = 0x9e3779b97f4a7c15ull;
+  auto rnd = [&x] { x ^= x << 13; x ^= x >> 7; x ^= x << 17; return x; };
+  std::vector<std::uint64_t> hzs = {1, 3, 1000000, 10000000, 25175000, 50000000, 96000000, 999999937,
+                                    (1ull << 32) - 1, 1ull << 32, 5000000000ull};
+  for (int i = 0; i < 40; ++i) hzs.push_back(1 + rnd() % 2000000000ull);
+  for (std::uint64_t hz : hzs) {
+    Clock c;
+    c.hz = hz;
+    c.phase_ps = rnd() % 1000000;
+    const EdgeCalc e(c);
+    std::vector<std::uint64_t> ks = {0, 1, hz - 1, hz, hz + 1};
+    for (int i = 0; i < 300; ++i) ks.push_back(i % 3 == 0 ? rnd() % (2 * hz + 2) : rnd() % (1ull << (i % 40 + 1)));
+    for (std::uint64_t k : ks) {
+      const std::uint64_t wide = c.phase_ps + static_cast<std::uint64_t>((static_cast<unsigned __int128>(k) * kPsPerSecond) / hz);
+      ASSERT_EQ(e.edge(k), wide) << hz << " " << k;
+      ASSERT_EQ(c.edge(k), wide) << hz << " " << k;
+    }
+    for (int i = 0; i < 300; ++i) {
+      const ps_t t = i % 2 ? rnd() % (1ull << (i % 63 + 1)) : c.edge(rnd() % (3 * hz + 3)) + (rnd() % 3) - 1;
+      const unsigned __int128 d = t > c.phase_ps ? t - c.phase_ps : 0;
+      const std::uint64_t want = static_cast<std::uint64_t>((d * hz + kPsPerSecond - 1) / kPsPerSecond);
+      ASSERT_EQ(c.at_or_after(t), want) << hz << " " << t;
     }
   }
 }
