@@ -16,16 +16,15 @@ std::uint64_t AsyncFifo::Log::count_lt(ps_t x) const {
   if (x < floor) throw std::logic_error("AsyncFifo: query older than the retained history");
   // Queries are almost always about the last few entries: gallop back from the end, then bisect.
   const std::size_t n = t.size();
-  if (n == 0 || t[n - 1] < x) return base + n;
-  std::size_t hi = n - 1, step = 1;  // t[hi] >= x
-  while (hi >= step && t[hi - step] >= x) {
+  const ps_t* d = t.data();
+  if (n == 0 || d[n - 1] < x) return base + n;
+  std::size_t hi = n - 1, step = 1;  // d[hi] >= x
+  while (hi >= step && d[hi - step] >= x) {
     hi -= step;
     step <<= 1;
   }
-  const std::size_t lo = hi >= step ? hi - step : 0;  // t[lo] < x unless lo == 0
-  return base + static_cast<std::uint64_t>(std::lower_bound(t.begin() + static_cast<std::ptrdiff_t>(lo),
-                                                            t.begin() + static_cast<std::ptrdiff_t>(hi), x) -
-                                           t.begin());
+  const std::size_t lo = hi >= step ? hi - step : 0;  // d[lo] < x unless lo == 0
+  return base + static_cast<std::uint64_t>(std::lower_bound(d + lo, d + hi, x) - d);
 }
 
 void AsyncFifo::Log::gc(ps_t keep_from) {

@@ -101,8 +101,30 @@ class AsyncFifo {
   ps_t last_direct_ps(Side s) const { return last_direct_ps_[s]; }
 
  private:
+  // Accepted-access times in order: a vector with a moving front (contiguous for the searches
+  // of count_lt; the dropped prefix is erased once it is half the storage).
+  class Times {
+   public:
+    std::size_t size() const { return v_.size() - head_; }
+    bool empty() const { return size() == 0; }
+    ps_t front() const { return v_[head_]; }
+    ps_t back() const { return v_.back(); }
+    ps_t operator[](std::size_t i) const { return v_[head_ + i]; }
+    const ps_t* data() const { return v_.data() + head_; }
+    void push_back(ps_t x) { v_.push_back(x); }
+    void pop_front() {
+      if (++head_ >= 4096 && 2 * head_ >= v_.size()) {
+        v_.erase(v_.begin(), v_.begin() + static_cast<std::ptrdiff_t>(head_));
+        head_ = 0;
+      }
+    }
+
+   private:
+    std::vector<ps_t> v_;
+    std::size_t head_ = 0;
+  };
   struct Log {
-    std::deque<ps_t> t;
+    Times t;
     std::uint64_t base = 0;  // entries dropped from the front
     ps_t floor = 0;          // all dropped entries were < floor
     std::uint64_t total() const { return base + t.size(); }
