@@ -493,7 +493,10 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     pending_dump.clear();
   };
   // Idle jumps of the controller stop where a producer/consumer has not declared further.
-  auto limit_from = [&](const Clock& c, uint64_t horizon_edge) -> uint64_t {
+  // Asked before every controller step: edge times without divisions (mem::EdgeCalc).
+  const mem::EdgeCalc pu_edges(puclk), cam_edges[2] = {mem::EdgeCalc(cam[0]->pixclk()), mem::EdgeCalc(cam[1]->pixclk())},
+      vga_edges(vgaclk);
+  auto limit_from = [&](const mem::EdgeCalc& c, uint64_t horizon_edge) -> uint64_t {
     if (horizon_edge == kNever) return kNever;
     const ps_t t = c.edge(horizon_edge + 1);
     // A few cycles of margin: a decision at cycle x looks at flags up to x + 2.
@@ -503,10 +506,10 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   memctrl.set_step_limit([&]() -> uint64_t {
     dump();
     pu.advance();
-    uint64_t lim = limit_from(puclk, pu.next_edge() ? pu.next_edge() - 1 : 0);
-    lim = std::min(lim, limit_from(cam[0]->pixclk(), cam[0]->horizon_edge()));
-    lim = std::min(lim, limit_from(cam[1]->pixclk(), cam[1]->horizon_edge()));
-    lim = std::min(lim, limit_from(vgaclk, vgam.scanout().horizon()));
+    uint64_t lim = limit_from(pu_edges, pu.next_edge() ? pu.next_edge() - 1 : 0);
+    lim = std::min(lim, limit_from(cam_edges[0], cam[0]->horizon_edge()));
+    lim = std::min(lim, limit_from(cam_edges[1], cam[1]->horizon_edge()));
+    lim = std::min(lim, limit_from(vga_edges, vgam.scanout().horizon()));
     if (fwb) lim = fwb->limit_step(lim);
     return lim;
   });

@@ -166,8 +166,20 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
   } else {
     // CHECK (c) -> address cycles a = c+1.. ; the word of address a is written into the FIFO at
     // edge a+3 (two-cycle SRAM pipeline + capture register); the burst takes words+2 cycles.
+    // Words in flight: issued at a, written at a+3, so at most 3 pending (a fixed ring).
     struct Pending { std::uint64_t edge; std::uint32_t data; };
-    std::deque<Pending> pend;
+    struct Ring {
+      Pending q[4];
+      unsigned head = 0, n = 0;
+      bool empty() const { return n == 0; }
+      std::size_t size() const { return n; }
+      const Pending& front() const { return q[head]; }
+      void pop_front() { head = (head + 1) & 3, --n; }
+      void push_back(const Pending& x) {
+        if (n == 4) throw std::logic_error("memctrl: more than 4 read words in flight");
+        q[(head + n++) & 3] = x;
+      }
+    } pend;
     std::uint64_t a = c + 1;
     for (;;) {
       if (!pend.empty() && pend.front().edge == a) {
@@ -191,8 +203,8 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
       if (!cont) break;
       ++a;
     }
-    for (const Pending& q : pend)
-      if (!f->write_edge(q.edge, q.data)) ++r.late;
+    for (; !pend.empty(); pend.pop_front())
+      if (!f->write_edge(pend.front().edge, pend.front().data)) ++r.late;
     *next_decision = a + 4;  // data cycles a+1, a+2, IDLE a+3, next CHECK/ARB a+4
   }
   mem_->burst_done(p, is_read_port(p), r.start_cycle, r.words);

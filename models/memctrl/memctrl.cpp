@@ -46,15 +46,21 @@ void MemCtrl::run_until(ps_t t) {
 
 bool MemCtrl::TlmBackend::transport(tlm::tlm_command cmd, std::uint32_t word_addr, std::uint32_t* data, unsigned n,
                                     bool continues, SramTag tag) {
-  tlm::tlm_generic_payload gp;
-  SramBurstExt ext;
+  // One payload and extension reused for every transaction (constructing a payload allocates its
+  // extension array); every field the target reads or writes is set afresh.
+  tlm::tlm_generic_payload& gp = gp_;
+  SramBurstExt& ext = ext_;
   ext.continues = continues;
   ext.writer = tag;
+  ext.tags.clear();
   gp.set_command(cmd);
   gp.set_address(std::uint64_t(word_addr) * 4);
   gp.set_data_ptr(reinterpret_cast<unsigned char*>(data));
   gp.set_data_length(4 * n);
   gp.set_streaming_width(4 * n);
+  gp.set_byte_enable_ptr(nullptr);
+  gp.set_byte_enable_length(0);
+  gp.set_dmi_allowed(false);
   gp.set_extension(&ext);
   gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
   m_.socket->b_transport(gp, burst_delay_);
@@ -94,7 +100,7 @@ void MemCtrl::TlmBackend::write_word(int, std::uint32_t addr, std::uint32_t data
 
 void MemCtrl::TlmBackend::burst_done(int port, bool is_read, std::uint64_t, std::uint32_t words) {
   if (!is_read) {
-    std::vector<std::uint32_t> seg;
+    std::vector<std::uint32_t>& seg = seg_;
     std::size_t i = 0;
     bool cont = false;
     while (i < wbuf_.size()) {

@@ -66,6 +66,9 @@ class MemCtrl : public sc_core::sc_module {
     MemCtrl& m_;
     struct W { std::uint32_t addr, data, frame; };
     std::vector<W> wbuf_;
+    std::vector<std::uint32_t> seg_;  // data of one write segment (kept: no allocation per burst)
+    tlm::tlm_generic_payload gp_;
+    SramBurstExt ext_;
     sc_core::sc_time burst_delay_ = sc_core::SC_ZERO_TIME;
     bool in_read_burst_ = false;
     bool dmi_tried_ = false;
