@@ -397,7 +397,8 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   bool vga_frame_torn = false;
   std::map<int, cv::Mat> disparity;
   std::vector<int> pending_dump;
-  auto ctrl_time = [&] { return ctrl.edge(engine.cycle()); };
+  const mem::EdgeCalc ctrl_edges(ctrl);  // asked at every step: no divisions
+  auto ctrl_time = [&] { return ctrl_edges.edge(engine.cycle()); };
 
   for (int c = 0; c < 2; ++c) cam[c]->set_controller_time(ctrl_time);
   for (int c = 0; c < 2 && !fw; ++c) {

@@ -86,8 +86,7 @@ bool AsyncFifo::rempty_after(std::int64_t i) { return flag_after(kRead, i); }
 unsigned AsyncFifo::wlevel_after(std::int64_t k) { return level_after(kWrite, k); }
 unsigned AsyncFifo::rlevel_after(std::int64_t i) { return level_after(kRead, i); }
 
-void AsyncFifo::accept(Side s, std::uint64_t k, std::uint32_t in, std::uint32_t* out) {
-  const ps_t t = edge(s, k);
+void AsyncFifo::accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out) {
   if (s == kWrite) {
     mem_[w_total() % cfg_.depth] = in & mask_;
     log_[kWrite].t.push_back(t);
@@ -131,15 +130,16 @@ bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
     }
     if (e < x.min_edge) throw std::logic_error("fifo " + cfg_.name + ": schedule went backwards");
     x.next = e;
+    x.next_ps = edge(s, e);
     x.have_next = true;
   }
-  const ps_t te = edge(s, x.next);
+  const ps_t te = x.next_ps;
   if (te >= t_limit) return false;
   const bool blocked = flag_after(s, static_cast<std::int64_t>(x.next) - 1);
   if (!blocked) {
     std::uint32_t word = 0;
     const std::uint32_t in = s == kWrite ? x.sched->data(x.seq) : 0;
-    accept(s, x.next, in, &word);
+    accept(s, x.next, te, in, &word);
     x.sched->outcome(x.seq, x.next, true, s == kWrite ? (in & mask_) : word);
     ++x.seq;
     x.min_edge = x.next + 1;
@@ -147,6 +147,7 @@ bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
   } else if (x.sched->hold()) {
     ++(s == kWrite ? stats_.write_stalls : stats_.read_stalls);
     ++x.next;  // the request stays asserted on the next edge
+    x.next_ps = edge(s, x.next);
   } else {
     (s == kWrite ? stats_.overflow : stats_.underflow).add(te);
     x.sched->outcome(x.seq, x.next, false, 0);
@@ -190,7 +191,7 @@ bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
     stats_.overflow.add(t);
     return false;
   }
-  accept(kWrite, k, data, nullptr);
+  accept(kWrite, k, t, data, nullptr);
   return true;
 }
 
@@ -208,7 +209,7 @@ bool AsyncFifo::read_edge(std::uint64_t i, std::uint32_t* data) {
     stats_.underflow.add(t);
     return false;
   }
-  accept(kRead, i, 0, data);
+  accept(kRead, i, t, 0, data);
   return true;
 }
 

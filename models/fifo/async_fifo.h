@@ -136,6 +136,7 @@ class AsyncFifo {
     SideSchedule* sched = nullptr;
     bool have_next = false;
     std::uint64_t next = 0;      // edge of the pending request
+    ps_t next_ps = 0;            // its time (asked again by every query until it is evaluated)
     std::uint64_t min_edge = 0;  // next request at or after this edge
     std::uint64_t seq = 0;
     bool ended = false;
@@ -146,7 +147,7 @@ class AsyncFifo {
   std::uint64_t own_count(Side s, std::int64_t k) const;
   std::uint64_t other_sync_count(Side s, std::int64_t k, int lag) const;
   bool step_attached(Side s, ps_t t_limit);  // one request; false if none before t_limit
-  void accept(Side s, std::uint64_t k, std::uint32_t in, std::uint32_t* out);
+  void accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);  // t = edge(s, k)
   void maybe_gc();
 
   ps_t edge(Side s, std::uint64_t k) const { return edge_[s].edge(k); }

@@ -8,7 +8,8 @@ namespace stereovp::mem {
 
 MemCtrl::MemCtrl(sc_core::sc_module_name name, const CtrlConfig& cfg, const std::array<AsyncFifo*, kPorts>& fifos,
                  bool use_dmi)
-    : sc_module(name), socket("socket"), backend_(*this), engine_(cfg, fifos, &backend_), use_dmi_(use_dmi) {
+    : sc_module(name), socket("socket"), backend_(*this), engine_(cfg, fifos, &backend_), clk_edges_(cfg.clk),
+      use_dmi_(use_dmi) {
   SC_THREAD(thread);
 }
 
@@ -16,7 +17,7 @@ void MemCtrl::thread() {
   const Clock& clk = engine_.config().clk;
   for (;;) {
     const ps_t now = static_cast<ps_t>(sc_core::sc_time_stamp().value());  // SC_PS resolution
-    const ps_t t0 = clk.edge(engine_.cycle());
+    const ps_t t0 = clk_edges_.edge(engine_.cycle());
     if (t0 > now + quantum_) {
       wait(sc_core::sc_time(static_cast<double>(t0 - now), sc_core::SC_PS));
       ++waits_;
@@ -117,10 +118,8 @@ void MemCtrl::TlmBackend::burst_done(int port, bool is_read, std::uint64_t, std:
   }
   const Clock& clk = m_.engine_.config().clk;
   const std::uint64_t cycles = words + (is_read ? 2u : 1u);
-  const sc_core::sc_time expect(static_cast<double>(clk.edge(cycles) - clk.edge(0)), sc_core::SC_PS);
   // The SSRAM's clock is its own configuration: compare cycle counts at the SRAM's period.
   const sc_core::sc_time per = burst_delay_ / static_cast<double>(cycles);
-  (void)expect;
   const double ratio = per.to_seconds() * static_cast<double>(clk.hz);
   if (ratio < 0.999 || ratio > 1.001) ++mismatches;  // SRAM cycles != controller cycles
   burst_delay_ = sc_core::SC_ZERO_TIME;

@@ -76,6 +76,7 @@ class MemCtrl : public sc_core::sc_module {
 
   TlmBackend backend_;
   Controller engine_;
+  EdgeCalc clk_edges_;  // the controller clock, asked at every step
   bool use_dmi_;
   std::uint64_t end_cycle_ = kNever;
   std::function<std::uint64_t()> step_limit_;
