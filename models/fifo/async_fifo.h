@@ -101,8 +101,30 @@ class AsyncFifo {
   ps_t last_direct_ps(Side s) const { return last_direct_ps_[s]; }
 
  private:
+  // Accepted-access times in order: a vector with a moving front (contiguous for the searches
+  // of count_lt; the dropped prefix is erased once it is half the storage).
+  class Times {
+   public:
+    std::size_t size() const { return v_.size() - head_; }
+    bool empty() const { return size() == 0; }
+    ps_t front() const { return v_[head_]; }
+    ps_t back() const { return v_.back(); }
+    ps_t operator[](std::size_t i) const { return v_[head_ + i]; }
+    const ps_t* data() const { return v_.data() + head_; }
+    void push_back(ps_t x) { v_.push_back(x); }
+    void pop_front() {
+      if (++head_ >= 4096 && 2 * head_ >= v_.size()) {
+        v_.erase(v_.begin(), v_.begin() + static_cast<std::ptrdiff_t>(head_));
+        head_ = 0;
+      }
+    }
+
+   private:
+    std::vector<ps_t> v_;
+    std::size_t head_ = 0;
+  };
   struct Log {
-    std::deque<ps_t> t;
+    Times t;
     std::uint64_t base = 0;  // entries dropped from the front
     ps_t floor = 0;          // all dropped entries were < floor
     std::uint64_t total() const { return base + t.size(); }
@@ -114,6 +136,7 @@ class AsyncFifo {
     SideSchedule* sched = nullptr;
     bool have_next = false;
     std::uint64_t next = 0;      // edge of the pending request
+    ps_t next_ps = 0;            // its time (asked again by every query until it is evaluated)
     std::uint64_t min_edge = 0;  // next request at or after this edge
     std::uint64_t seq = 0;
     bool ended = false;
@@ -124,10 +147,13 @@ class AsyncFifo {
   std::uint64_t own_count(Side s, std::int64_t k) const;
   std::uint64_t other_sync_count(Side s, std::int64_t k, int lag) const;
   bool step_attached(Side s, ps_t t_limit);  // one request; false if none before t_limit
-  void accept(Side s, std::uint64_t k, std::uint32_t in, std::uint32_t* out);
+  void accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);  // t = edge(s, k)
   void maybe_gc();
 
+  ps_t edge(Side s, std::uint64_t k) const { return edge_[s].edge(k); }
+
   Config cfg_;
+  EdgeCalc edge_[2];  // cfg_.wclk, cfg_.rclk
   std::uint32_t mask_;
   std::vector<std::uint32_t> mem_;
   Log log_[2];

@@ -8,7 +8,8 @@ namespace stereovp::mem {
 
 MemCtrl::MemCtrl(sc_core::sc_module_name name, const CtrlConfig& cfg, const std::array<AsyncFifo*, kPorts>& fifos,
                  bool use_dmi)
-    : sc_module(name), socket("socket"), backend_(*this), engine_(cfg, fifos, &backend_), use_dmi_(use_dmi) {
+    : sc_module(name), socket("socket"), backend_(*this), engine_(cfg, fifos, &backend_), clk_edges_(cfg.clk),
+      use_dmi_(use_dmi) {
   SC_THREAD(thread);
 }
 
@@ -16,7 +17,7 @@ void MemCtrl::thread() {
   const Clock& clk = engine_.config().clk;
   for (;;) {
     const ps_t now = static_cast<ps_t>(sc_core::sc_time_stamp().value());  // SC_PS resolution
-    const ps_t t0 = clk.edge(engine_.cycle());
+    const ps_t t0 = clk_edges_.edge(engine_.cycle());
     if (t0 > now + quantum_) {
       wait(sc_core::sc_time(static_cast<double>(t0 - now), sc_core::SC_PS));
       ++waits_;
@@ -46,15 +47,21 @@ void MemCtrl::run_until(ps_t t) {
 
 bool MemCtrl::TlmBackend::transport(tlm::tlm_command cmd, std::uint32_t word_addr, std::uint32_t* data, unsigned n,
                                     bool continues, SramTag tag) {
-  tlm::tlm_generic_payload gp;
-  SramBurstExt ext;
+  // One payload and extension reused for every transaction (constructing a payload allocates its
+  // extension array); every field the target reads or writes is set afresh.
+  tlm::tlm_generic_payload& gp = gp_;
+  SramBurstExt& ext = ext_;
   ext.continues = continues;
   ext.writer = tag;
+  ext.tags.clear();
   gp.set_command(cmd);
   gp.set_address(std::uint64_t(word_addr) * 4);
   gp.set_data_ptr(reinterpret_cast<unsigned char*>(data));
   gp.set_data_length(4 * n);
   gp.set_streaming_width(4 * n);
+  gp.set_byte_enable_ptr(nullptr);
+  gp.set_byte_enable_length(0);
+  gp.set_dmi_allowed(false);
   gp.set_extension(&ext);
   gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
   m_.socket->b_transport(gp, burst_delay_);
@@ -94,7 +101,7 @@ void MemCtrl::TlmBackend::write_word(int, std::uint32_t addr, std::uint32_t data
 
 void MemCtrl::TlmBackend::burst_done(int port, bool is_read, std::uint64_t, std::uint32_t words) {
   if (!is_read) {
-    std::vector<std::uint32_t> seg;
+    std::vector<std::uint32_t>& seg = seg_;
     std::size_t i = 0;
     bool cont = false;
     while (i < wbuf_.size()) {
@@ -111,10 +118,8 @@ void MemCtrl::TlmBackend::burst_done(int port, bool is_read, std::uint64_t, std:
   }
   const Clock& clk = m_.engine_.config().clk;
   const std::uint64_t cycles = words + (is_read ? 2u : 1u);
-  const sc_core::sc_time expect(static_cast<double>(clk.edge(cycles) - clk.edge(0)), sc_core::SC_PS);
   // The SSRAM's clock is its own configuration: compare cycle counts at the SRAM's period.
   const sc_core::sc_time per = burst_delay_ / static_cast<double>(cycles);
-  (void)expect;
   const double ratio = per.to_seconds() * static_cast<double>(clk.hz);
   if (ratio < 0.999 || ratio > 1.001) ++mismatches;  // SRAM cycles != controller cycles
   burst_delay_ = sc_core::SC_ZERO_TIME;
