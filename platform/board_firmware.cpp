@@ -280,7 +280,6 @@ struct FirmwareBoard::Impl {
   }
   // START / CONTINUOUS checks (regmap: PU.STATUS error bits); true if the PU may run.
   bool pu_checks(ps_t t) {
-    const uint32_t w = width.last(), h = height.last();
     for (int q : {kPuPort[0], kPuPort[1], kDispPort})
       if (!engine.config().ports[size_t(q)].enable) {
         pu_errors |= rm::pu::STATUS_ERR_NO_BUFFERS_MASK;
