@@ -497,20 +497,27 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   // Asked before every controller step: edge times without divisions (mem::EdgeCalc).
   const mem::EdgeCalc pu_edges(puclk), cam_edges[2] = {mem::EdgeCalc(cam[0]->pixclk()), mem::EdgeCalc(cam[1]->pixclk())},
       vga_edges(vgaclk);
-  auto limit_from = [&](const mem::EdgeCalc& c, uint64_t horizon_edge) -> uint64_t {
-    if (horizon_edge == kNever) return kNever;
+  // A horizon changes only when its module declares further (far less often than the controller
+  // steps): each source keeps its last horizon and the limit computed from it.
+  struct LimitMemo {
+    uint64_t horizon = kNever, limit = kNever;  // kNever maps to kNever: a valid initial entry
+  };
+  LimitMemo memo[4];
+  auto limit_from = [&](LimitMemo& m, const mem::EdgeCalc& c, uint64_t horizon_edge) -> uint64_t {
+    if (horizon_edge == m.horizon) return m.limit;
+    m.horizon = horizon_edge;
     const ps_t t = c.edge(horizon_edge + 1);
     // A few cycles of margin: a decision at cycle x looks at flags up to x + 2.
     const uint64_t k = ctrl.at_or_after(t + 1);
-    return k > 4 ? k - 4 : 0;
+    return m.limit = k > 4 ? k - 4 : 0;
   };
   memctrl.set_step_limit([&]() -> uint64_t {
     dump();
     pu.advance();
-    uint64_t lim = limit_from(pu_edges, pu.next_edge() ? pu.next_edge() - 1 : 0);
-    lim = std::min(lim, limit_from(cam_edges[0], cam[0]->horizon_edge()));
-    lim = std::min(lim, limit_from(cam_edges[1], cam[1]->horizon_edge()));
-    lim = std::min(lim, limit_from(vga_edges, vgam.scanout().horizon()));
+    uint64_t lim = limit_from(memo[0], pu_edges, pu.next_edge() ? pu.next_edge() - 1 : 0);
+    lim = std::min(lim, limit_from(memo[1], cam_edges[0], cam[0]->horizon_edge()));
+    lim = std::min(lim, limit_from(memo[2], cam_edges[1], cam[1]->horizon_edge()));
+    lim = std::min(lim, limit_from(memo[3], vga_edges, vgam.scanout().horizon()));
     if (fwb) lim = fwb->limit_step(lim);
     return lim;
   });

@@ -163,7 +163,41 @@ uint16_t D5mSensor::sample(const cv::Mat& src, int row, int col) {
 }
 
 void D5mSensor::read_row(const cv::Mat& source_bgr, int row, uint16_t* samples) {
-  for (int c = 0; c < latched_.width; ++c) samples[c] = sample(source_bgr, row, c);
+  const D5mGeometry& g = latched_;
+  if (l_.test_pattern & 1) {
+    for (int c = 0; c < g.width; ++c) samples[c] = sample(source_bgr, row, c);
+    return;
+  }
+  // sample() for the whole row: its row-invariant terms once, per column the same integer
+  // arithmetic in the same column order (the noise draws keep their sequence).
+  static constexpr int kChannel[4] = {1, 2, 0, 1};
+  const int slot0 = (row & 1) ? 2 : 0;
+  const int pair_row = g.mirror_row ? g.height / 2 - 1 - row / 2 : row / 2;
+  const int dy = g.row_start / 2 + pair_row * (g.row_skip + 1) - options_.anchor_row / 2;
+  const int sy = dy >= 0 ? dy / (g.row_skip + 1) : -1;
+  const uint8_t* line = sy >= 0 && sy < source_bgr.rows ? source_bgr.ptr<uint8_t>(sy) : nullptr;
+  const int channels = source_bgr.channels(), cols = source_bgr.cols, step = g.column_skip + 1;
+  const int col0 = g.column_start / 2 - options_.anchor_column / 2;
+  const bool noise = options_.read_noise_sigma > 0;
+  for (int c = 0; c < g.width; ++c) {
+    const int slot = slot0 + (c & 1);
+    const int pair_col = g.mirror_column ? g.width / 2 - 1 - c / 2 : c / 2;
+    const int dx = col0 + pair_col * step;
+    uint32_t v12 = 0;
+    if (line && dx >= 0) {
+      const int sx = step == 1 ? dx : dx / step;
+      if (sx < cols) {
+        const uint8_t* p = line + sx * channels;
+        v12 = uint32_t(channels == 1 ? p[0] : p[kChannel[slot]]) << 4;
+      }
+    }
+    v12 = v12 * l_.gain64[slot] / 64;
+    if (noise) {
+      const double n = std::round(double(v12) + noise_(noise_rng_));
+      v12 = uint32_t(std::clamp(n, 0.0, 4095.0));
+    }
+    samples[c] = uint16_t(std::min<uint32_t>(v12, 4095));
+  }
 }
 
 }  // namespace stereovp::camera
