@@ -1,6 +1,7 @@
 #include "pixel_stream_matcher.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 
@@ -17,6 +18,7 @@ PixelStreamMatcher::PixelStreamMatcher(int width, int height, const MatchParams&
   const size_t n = size_t(width) * size_t(height);
   left_.assign(n, 0);
   right_.assign(n, 0);
+  right_mirror_.assign(n, 0);
   out_.assign(n, 0);
   col_sad_.assign(size_t(width) * size_t(params.range), 0);
   col_sim_.assign(size_t(width) * size_t(params.range), 0);
@@ -54,11 +56,18 @@ void PixelStreamMatcher::column(int c, int row) {
       cm[d] = m;
     }
   } else {
+    // diff(row, d) and diff(leave, d) with the right pixels c - d read forward from the mirrored
+    // rows (rn[d] == right(row, c - d)): a contiguous loop over d that vectorizes.
     const int leave = row - w;
+    const int ln = left_[size_t(row) * size_t(W) + size_t(c)], lo = left_[size_t(leave) * size_t(W) + size_t(c)];
+    const uint8_t* __restrict rn = &right_mirror_[size_t(row) * size_t(W) + size_t(W - 1 - c)];
+    const uint8_t* __restrict ro = &right_mirror_[size_t(leave) * size_t(W) + size_t(W - 1 - c)];
+    uint32_t* __restrict s = cs;
+    uint32_t* __restrict m = cm;
     for (int d = 0; d <= dmax; ++d) {
-      const int an = diff(row, d), ao = diff(leave, d);
-      cs[d] = uint32_t(int(cs[d]) + an - ao);
-      cm[d] = uint32_t(int(cm[d]) + (an < T) - (ao < T));
+      const int an = std::abs(ln - int(rn[d])), ao = std::abs(lo - int(ro[d]));
+      s[d] = uint32_t(int(s[d]) + an - ao);
+      m[d] = uint32_t(int(m[d]) + (an < T) - (ao < T));
     }
   }
 }
@@ -94,6 +103,15 @@ void PixelStreamMatcher::select(int c, int row) {
     m[d] = mm;
   }
   const uint64_t sim_max = uint64_t(w) * uint64_t(w);
+  if (w <= 15 && n > 0) {
+    // The same key in 31 bits (SAD <= 225 * 255 < 2^16, w*w - SIM <= 225 < 2^8, d < 2^7): the
+    // same fields in the same order, so the same minimum, and a signed 32-bit min vectorizes.
+    int32_t best32 = INT32_MAX;
+    for (int d = 0; d < n; ++d)
+      best32 = std::min(best32, int32_t((s[d] << 15) | ((uint32_t(sim_max) - m[d]) << 7) | uint32_t(d)));
+    out_[size_t(y) * size_t(width_) + size_t(x)] = uint8_t(best32 & 0x7F);
+    return;
+  }
   uint64_t best = ~uint64_t(0);
   for (int d = 0; d < n; ++d) best = std::min(best, (uint64_t(s[d]) << 24) | ((sim_max - m[d]) << 8) | uint64_t(d));
   out_[size_t(y) * size_t(width_) + size_t(x)] = uint8_t(best & 0xFF);
@@ -104,6 +122,7 @@ void PixelStreamMatcher::push(uint8_t left, uint8_t right) {
   const size_t i = size_t(y_) * size_t(width_) + size_t(x_);
   left_[i] = left;
   right_[i] = right;
+  right_mirror_[size_t(y_) * size_t(width_) + size_t(width_ - 1 - x_)] = right;
   if (y_ >= p_.window - 1) {
     column(x_, y_);
     if (x_ >= p_.window - 1) select(x_, y_);

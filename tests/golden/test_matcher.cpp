@@ -145,7 +145,9 @@ namespace {
 TEST(PixelStreamMatcher, AgreesWithGoldenAndIsFinalAtPixelXPlusRYPlusR) {
   std::mt19937 rng(11);
   for (const auto& c : std::vector<std::tuple<int, int, int>>{{3, 32, 10}, {5, 64, 10}, {3, 64, 0}, {1, 16, 255},
-                                                              {7, 16, 10}, {5, 128, 255}}) {
+                                                              {7, 16, 10}, {5, 128, 255},
+                                                              // the widest window of the 31-bit select key, and past it
+                                                              {15, 128, 10}, {17, 32, 255}}) {
     const auto [w, D, T] = c;
     for (const auto& [W, H] : std::vector<std::pair<int, int>>{{w, w}, {37, 9}, {70, 21}, {150, 12}}) {
       if (W < w || H < w) continue;
