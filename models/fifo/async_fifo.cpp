@@ -68,7 +68,8 @@ std::uint64_t AsyncFifo::other_sync_count(Side s, std::int64_t k, int lag) const
 bool AsyncFifo::flag_after(Side s, std::int64_t k) {
   if (k < 0) return s == kRead;  // reset: empty, not full
   const Side o = static_cast<Side>(1 - s);
-  if (ext_[o].sched && k >= 2) advance_attached_to(edge(s, static_cast<std::uint64_t>(k - 2)));
+  // Only one side can be attached: advancing o is all that advance_attached_to would do.
+  if (ext_[o].sched && k >= 2) advance_side(o, edge(s, static_cast<std::uint64_t>(k - 2)));
   const std::uint64_t own = own_count(s, k), other = other_sync_count(s, k, 2);
   return s == kWrite ? own - other == cfg_.depth : own == other;
 }
@@ -76,7 +77,7 @@ bool AsyncFifo::flag_after(Side s, std::int64_t k) {
 unsigned AsyncFifo::level_after(Side s, std::int64_t k) {
   if (k < 0) return 0;
   const Side o = static_cast<Side>(1 - s);
-  if (ext_[o].sched && k >= 1) advance_attached_to(edge(s, static_cast<std::uint64_t>(k - 1)));
+  if (ext_[o].sched && k >= 1) advance_side(o, edge(s, static_cast<std::uint64_t>(k - 1)));
   const std::uint64_t own = own_count(s, k), other = other_sync_count(s, k, 1);
   return static_cast<unsigned>(s == kWrite ? own - other : other - own);
 }
@@ -121,7 +122,7 @@ bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
     }
     if (e == kNotYetKnown) {
       const std::uint64_t h = x.sched->horizon();
-      if (h == kNever || c.edge(h + 1) < t_limit)
+      if (h == kNever || edge(s, h + 1) < t_limit)  // EdgeCalc: the same time without divisions
         throw std::logic_error("fifo " + cfg_.name +
                                ": producer/consumer schedule not declared ahead of the controller (declared through " +
                                (h == kNever ? std::string("the end") : std::to_string(c.edge(h))) + " ps, asked up to " +
@@ -160,9 +161,7 @@ bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
 
 void AsyncFifo::advance_attached_to(ps_t t) {
   for (int s = 0; s < 2; ++s)
-    if (ext_[s].sched)
-      while (step_attached(static_cast<Side>(s), t)) {
-      }
+    if (ext_[s].sched) advance_side(static_cast<Side>(s), t);
 }
 
 ps_t AsyncFifo::attached_accept_time(std::uint64_t n, ps_t t_limit) {

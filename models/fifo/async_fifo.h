@@ -147,6 +147,14 @@ class AsyncFifo {
   std::uint64_t own_count(Side s, std::int64_t k) const;
   std::uint64_t other_sync_count(Side s, std::int64_t k, int lag) const;
   bool step_attached(Side s, ps_t t_limit);  // one request; false if none before t_limit
+  // Evaluates attached side a for its edges at times < t. Most queries find its pending request
+  // already known and not before t (step_attached would return false): no call for those.
+  void advance_side(Side a, ps_t t) {
+    const Ext& x = ext_[a];
+    if (x.have_next && x.next_ps >= t) return;
+    while (step_attached(a, t)) {
+    }
+  }
   void accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);  // t = edge(s, k)
   void maybe_gc();
 
