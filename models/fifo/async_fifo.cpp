@@ -12,7 +12,7 @@ constexpr ps_t kHistoryPs = 100'000'000'000ULL;  // 100 ms of accepted-access hi
 constexpr std::size_t kGcThreshold = 1u << 16;
 }  // namespace
 
-std::uint64_t AsyncFifo::Log::count_lt(ps_t x) const {
+std::uint64_t AsyncFifo::Log::count_lt_search(ps_t x) const {
   if (x < floor) throw std::logic_error("AsyncFifo: query older than the retained history");
   // Queries are almost always about the last few entries: gallop back from the end, then bisect.
   const std::size_t n = t.size();

@@ -128,7 +128,13 @@ class AsyncFifo {
     std::uint64_t base = 0;  // entries dropped from the front
     ps_t floor = 0;          // all dropped entries were < floor
     std::uint64_t total() const { return base + t.size(); }
-    std::uint64_t count_lt(ps_t x) const;
+    std::uint64_t count_lt(ps_t x) const {
+      // Inline the commonest answer, every entry before x (then x > floor: no history check).
+      const std::size_t n = t.size();
+      if (n != 0 && t.back() < x) return base + n;
+      return count_lt_search(x);
+    }
+    std::uint64_t count_lt_search(ps_t x) const;
     std::uint64_t count_le(ps_t x) const { return x == kNever ? total() : count_lt(x + 1); }
     void gc(ps_t keep_from);
   };
