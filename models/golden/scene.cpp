@@ -12,16 +12,41 @@ namespace stereovp::golden {
 
 namespace {
 
-// splitmix64: fixed, portable sequence for a given seed (no dependence on library RNGs).
+// splitmix64: fixed, portable sequence for a given seed (no dependence on library RNGs). Draw n
+// after state s is mix(s + n * kGamma): any draw can be computed without the ones before it.
+constexpr uint64_t kGamma = 0x9E3779B97F4A7C15ull;
+uint64_t mix(uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
 struct Rng {
   uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
+  uint64_t next() { return mix(s += kGamma); }
   int uniform(int lo, int hi) { return lo + int(next() % uint64_t(hi - lo + 1)); }  // inclusive
+};
+
+// Rich texture in the gray the matcher sees: fine per-pixel noise on a coarser blotch pattern
+// and a per-layer base colour, integer arithmetic only. Texel (y, x) channel c takes the noise of
+// draw (y * w + x) * 3 + c + 1 after s0, the order of a raster fill; texels are computed on
+// demand (a scene reads about two per pixel, not one per layer), the generator left where the
+// full fill would have left it.
+struct Texture {
+  static constexpr int kCell = 8;
+  int w = 0, cw = 0;
+  std::vector<int> coarse;
+  int base[3] = {0, 0, 0};
+  uint64_t s0 = 0;
+  cv::Vec3b at(int y, int x) const {
+    cv::Vec3b t;
+    const uint64_t n = (uint64_t(y) * uint64_t(w) + uint64_t(x)) * 3;
+    const size_t cell = (size_t(y / kCell) * size_t(cw) + size_t(x / kCell)) * 3;
+    for (int c = 0; c < 3; ++c) {
+      const int noise = -45 + int(mix(s0 + (n + uint64_t(c) + 1) * kGamma) % 91u);  // Rng::uniform(-45, 45)
+      t[c] = uint8_t(std::clamp(base[c] + coarse[cell + size_t(c)] + noise, 0, 255));
+    }
+    return t;
+  }
 };
 
 struct Layer {
@@ -29,7 +54,7 @@ struct Layer {
   bool disc;
   int x0, y0, x1, y1;  // rectangle (inclusive-exclusive) or the disc's bounding box
   int cx, cy, radius;
-  cv::Mat texture;  // CV_8UC3, (width + range) x height, indexed by surface x = left-image x
+  Texture texture;  // (width + range) x height, indexed by surface x = left-image x
   bool covers(int x, int y) const {  // in left-image coordinates
     if (disc) {
       const int dx = x - cx, dy = y - cy;
@@ -39,25 +64,16 @@ struct Layer {
   }
 };
 
-// Rich texture in the gray the matcher sees: fine per-pixel noise on a coarser blotch pattern
-// and a per-layer base colour, integer arithmetic only.
-cv::Mat make_texture(Rng& rng, int w, int h) {
-  const int cell = 8;
-  const int cw = w / cell + 2, ch = h / cell + 2;
-  std::vector<int> coarse(size_t(cw) * size_t(ch) * 3);
-  for (auto& c : coarse) c = rng.uniform(-60, 60);
-  const int base[3] = {rng.uniform(60, 190), rng.uniform(60, 190), rng.uniform(60, 190)};
-  cv::Mat t(h, w, CV_8UC3);
-  for (int y = 0; y < h; ++y) {
-    uint8_t* p = t.ptr<uint8_t>(y);
-    for (int x = 0; x < w; ++x) {
-      for (int c = 0; c < 3; ++c) {
-        const int v = base[c] + coarse[(size_t(y / cell) * size_t(cw) + size_t(x / cell)) * 3 + size_t(c)] +
-                      rng.uniform(-45, 45);
-        p[x * 3 + c] = uint8_t(std::clamp(v, 0, 255));
-      }
-    }
-  }
+Texture make_texture(Rng& rng, int w, int h) {
+  Texture t;
+  t.w = w;
+  t.cw = w / Texture::kCell + 2;
+  const int ch = h / Texture::kCell + 2;
+  t.coarse.resize(size_t(t.cw) * size_t(ch) * 3);
+  for (auto& c : t.coarse) c = rng.uniform(-60, 60);
+  for (int& b : t.base) b = rng.uniform(60, 190);
+  t.s0 = rng.s;
+  rng.s += uint64_t(w) * uint64_t(h) * 3 * kGamma;  // past the w * h * 3 noise draws (mod 2^64)
   return t;
 }
 
@@ -130,7 +146,7 @@ Scene make_scene(const SceneParams& params) {
     for (int x = 0; x < W; ++x) {
       const int k = visible_left(x, y);
       const Layer& l = layers[size_t(k)];
-      const cv::Vec3b c = l.texture.at<cv::Vec3b>(y, x);
+      const cv::Vec3b c = l.texture.at(y, x);
       s.left.at<cv::Vec3b>(y, x) = c;
       layer_map.at<uint8_t>(y, x) = uint8_t(k);
       const int xr = x - l.disparity;
@@ -141,7 +157,7 @@ Scene make_scene(const SceneParams& params) {
       }
       const int kr = visible_right(x, y);
       const Layer& lr = layers[size_t(kr)];
-      s.right.at<cv::Vec3b>(y, x) = lr.texture.at<cv::Vec3b>(y, x + lr.disparity);
+      s.right.at<cv::Vec3b>(y, x) = lr.texture.at(y, x + lr.disparity);
     }
   }
   // Discontinuity band: within 4 px (Chebyshev) of a change of visible surface.
