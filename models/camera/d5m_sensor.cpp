@@ -179,24 +179,25 @@ void D5mSensor::read_row(const cv::Mat& source_bgr, int row, uint16_t* samples) 
   const int channels = source_bgr.channels(), cols = source_bgr.cols, step = g.column_skip + 1;
   const int col0 = g.column_start / 2 - options_.anchor_column / 2;
   const bool noise = options_.read_noise_sigma > 0;
-  for (int c = 0; c < g.width; ++c) {
-    const int slot = slot0 + (c & 1);
-    const int pair_col = g.mirror_column ? g.width / 2 - 1 - c / 2 : c / 2;
+  // Columns 2q and 2q + 1 are one quad column: one source pixel.
+  for (int c0 = 0; c0 < g.width; c0 += 2) {
+    const int pair_col = g.mirror_column ? g.width / 2 - 1 - c0 / 2 : c0 / 2;
     const int dx = col0 + pair_col * step;
-    uint32_t v12 = 0;
+    const uint8_t* p = nullptr;
     if (line && dx >= 0) {
       const int sx = step == 1 ? dx : dx / step;
-      if (sx < cols) {
-        const uint8_t* p = line + sx * channels;
-        v12 = uint32_t(channels == 1 ? p[0] : p[kChannel[slot]]) << 4;
+      if (sx < cols) p = line + sx * channels;
+    }
+    for (int c = c0; c < std::min(c0 + 2, g.width); ++c) {
+      const int slot = slot0 + (c & 1);
+      uint32_t v12 = p ? uint32_t(channels == 1 ? p[0] : p[kChannel[slot]]) << 4 : 0;
+      v12 = v12 * l_.gain64[slot] / 64;
+      if (noise) {
+        const double n = std::round(double(v12) + noise_(noise_rng_));
+        v12 = uint32_t(std::clamp(n, 0.0, 4095.0));
       }
+      samples[c] = uint16_t(std::min<uint32_t>(v12, 4095));
     }
-    v12 = v12 * l_.gain64[slot] / 64;
-    if (noise) {
-      const double n = std::round(double(v12) + noise_(noise_rng_));
-      v12 = uint32_t(std::clamp(n, 0.0, 4095.0));
-    }
-    samples[c] = uint16_t(std::min<uint32_t>(v12, 4095));
   }
 }
 
