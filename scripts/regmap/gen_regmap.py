@@ -37,6 +37,19 @@ def parse_bits(bits, what):
     return lo, hi - lo + 1
 
 
+def parse_fields(fields, what):
+    """Fields with their bit positions, checked not to overlap; and the union of their masks."""
+    fl, used = [], 0
+    for fd in fields:
+        lo, w = parse_bits(fd["bits"], f"{what}.{fd['name']}")
+        mask = ((1 << w) - 1) << lo
+        if used & mask:
+            raise MapError(f"{what}.{fd['name']}: overlaps another field")
+        used |= mask
+        fl.append({"name": fd["name"], "lsb": lo, "width": w, "mask": mask, "doc": fd.get("doc", "")})
+    return fl, used
+
+
 def load(path):
     with open(path) as f:
         doc = json.load(f)
@@ -56,14 +69,7 @@ def load(path):
                 if fields not in field_sets:
                     raise MapError(f"{what}: unknown field set '{fields}'")
                 fields = field_sets[fields]
-            fl, used = [], 0
-            for fd in fields:
-                lo, w = parse_bits(fd["bits"], f"{what}.{fd['name']}")
-                mask = ((1 << w) - 1) << lo
-                if used & mask:
-                    raise MapError(f"{what}.{fd['name']}: overlaps another field")
-                used |= mask
-                fl.append({"name": fd["name"], "lsb": lo, "width": w, "mask": mask, "doc": fd.get("doc", "")})
+            fl, used = parse_fields(fields, what)
             width = num(r.get("width", 32), f"{what}.width")
             implemented = used if fl else (0xFFFFFFFF if width == 32 else (1 << width) - 1)
             # "version": the map's own version (BOARD.VERSION), so it is written down once.
@@ -81,11 +87,14 @@ def load(path):
         groups = []
         for g in t.get("groups", []):
             count, goff, stride = num(g["count"], "count"), num(g["offset"], "offset"), num(g["stride"], "stride")
-            groups.append({"name": g["name"], "count": count, "offset": goff, "stride": stride, "doc": g.get("doc", ""),
-                           "registers": g["registers"]})
             for i in range(count):
                 for r in g["registers"]:
                     add(r, goff + i * stride + num(r["offset"], "offset"), f"{g['name']}{i}_{r['name']}", g["name"], i)
+            # The group's register layout, as checked for instance 0: offsets inside the group.
+            layout = [{"name": r["base_name"], "offset": r["offset"] - goff, "fields": r["fields"]}
+                      for r in regs if r["group"] == g["name"] and r["index"] == 0]
+            groups.append({"name": g["name"], "count": count, "offset": goff, "stride": stride, "doc": g.get("doc", ""),
+                           "registers": layout})
         seen = {}
         for r in regs:
             if r["offset"] in seen:
@@ -104,7 +113,7 @@ def load(path):
         blocks.append({"name": b["name"], "type": b["type"], "base": base})
     return {"name": doc["name"], "version": num(doc["version"], "version"), "doc": doc.get("doc", ""),
             "mmio_base": num(doc["mmio_base"], "mmio_base"), "block_size": block_size, "types": types,
-            "blocks": blocks, "field_sets": field_sets}
+            "blocks": blocks, "field_sets": {k: parse_fields(v, k)[0] for k, v in field_sets.items()}}
 
 
 def cstr(s):
@@ -146,13 +155,11 @@ def gen_cxx(m):
         for g in t["groups"]:
             o.append(f"inline constexpr std::uint32_t {g['name']}_COUNT = {g['count']}u;")
             for gr in g["registers"]:
-                off = num(gr["offset"], "offset")
                 o.append(f"constexpr std::uint32_t {g['name']}_{gr['name']}(std::uint32_t i) {{ return 0x{g['offset']:X}u + "
-                         f"0x{g['stride']:X}u * i + 0x{off:X}u; }}")
-                for fd in gr.get("fields", []):
-                    lo, w = parse_bits(fd["bits"], gr["name"])
-                    o.append(f"inline constexpr std::uint32_t {g['name']}_{gr['name']}_{fd['name']}_SHIFT = {lo}u;")
-                    o.append(f"inline constexpr std::uint32_t {g['name']}_{gr['name']}_{fd['name']}_MASK = 0x{(((1 << w) - 1) << lo):08X}u;")
+                         f"0x{g['stride']:X}u * i + 0x{gr['offset']:X}u; }}")
+                for f in gr["fields"]:
+                    o.append(f"inline constexpr std::uint32_t {g['name']}_{gr['name']}_{f['name']}_SHIFT = {f['lsb']}u;")
+                    o.append(f"inline constexpr std::uint32_t {g['name']}_{gr['name']}_{f['name']}_MASK = 0x{f['mask']:08X}u;")
         o.append(f"}}  // namespace {tn}")
         o.append("")
     o.append("inline constexpr BlockInstance kBlocks[] = {")
@@ -164,14 +171,12 @@ def gen_cxx(m):
     sets = m["field_sets"]
     for sname, fields in sets.items():
         o.append(f"inline constexpr FieldDesc kFieldSet_{sname}[] = {{")
-        for fd in fields:
-            lo, w = parse_bits(fd["bits"], sname)
-            o.append(f"    {{{cstr(fd['name'])}, {lo}, {w}, {cstr(fd.get('doc', ''))}}},")
+        for f in fields:
+            o.append(f"    {{{cstr(f['name'])}, {f['lsb']}, {f['width']}, {cstr(f['doc'])}}},")
         o.append("};")
         o.append(f"namespace {sname} {{")
-        for fd in fields:
-            lo, w = parse_bits(fd["bits"], sname)
-            o.append(f"inline constexpr std::uint32_t {fd['name']} = 0x{(((1 << w) - 1) << lo):08X}u;")
+        for f in fields:
+            o.append(f"inline constexpr std::uint32_t {f['name']} = 0x{f['mask']:08X}u;")
         o.append(f"}}  // namespace {sname}")
     o += ["", "}  // namespace stereovp::regmap", ""]
     return "\n".join(o)
@@ -198,17 +203,14 @@ def gen_c(m):
         for g in t["groups"]:
             o.append(f"#define SVP_{T}_{g['name']}_COUNT {g['count']}u")
             for gr in g["registers"]:
-                off = num(gr["offset"], "offset")
-                o.append(f"#define SVP_{T}_{g['name']}_{gr['name']}(i) (0x{g['offset']:X}u + 0x{g['stride']:X}u * (unsigned)(i) + 0x{off:X}u)")
-                for fd in gr.get("fields", []):
-                    lo, w = parse_bits(fd["bits"], gr["name"])
-                    o.append(f"#define SVP_{T}_{g['name']}_{gr['name']}_{fd['name']}_SHIFT {lo}u")
-                    o.append(f"#define SVP_{T}_{g['name']}_{gr['name']}_{fd['name']}_MASK 0x{(((1 << w) - 1) << lo):08X}u")
+                o.append(f"#define SVP_{T}_{g['name']}_{gr['name']}(i) (0x{g['offset']:X}u + 0x{g['stride']:X}u * (unsigned)(i) + 0x{gr['offset']:X}u)")
+                for f in gr["fields"]:
+                    o.append(f"#define SVP_{T}_{g['name']}_{gr['name']}_{f['name']}_SHIFT {f['lsb']}u")
+                    o.append(f"#define SVP_{T}_{g['name']}_{gr['name']}_{f['name']}_MASK 0x{f['mask']:08X}u")
     for sname, fields in m["field_sets"].items():
         o += ["", f"/* {sname} */"]
-        for fd in fields:
-            lo, w = parse_bits(fd["bits"], sname)
-            o.append(f"#define SVP_{sname.upper()}_{fd['name']} 0x{(((1 << w) - 1) << lo):08X}u")
+        for f in fields:
+            o.append(f"#define SVP_{sname.upper()}_{f['name']} 0x{f['mask']:08X}u")
     o += ["", "#endif /* STEREOVP_REGS_H */", ""]
     return "\n".join(o)
 
