@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <deque>
 #include <map>
+#include <stdexcept>
 
 #include "bus/register.h"
 #include "bus/router.h"
@@ -51,7 +52,8 @@ class History {
  public:
   explicit History(uint32_t reset = 0) { v_.push_back({0, reset}); }
   void write(ps_t t, uint32_t x) {
-    while (v_.size() > 1 && v_.back().first > t) v_.pop_back();  // cannot happen: writes are in time order
+    // The runner synchronises before every write, so writes come in time order.
+    if (t < v_.back().first) throw std::logic_error("register history: a write behind the previous one");
     v_.push_back({t, x});
   }
   uint32_t at(ps_t t) const {
