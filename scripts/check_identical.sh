@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Equivalence check for speed work: runs two stereovp binaries on the same set of configurations
+# and fails unless every run is bit-identical -- stats.json without its wall-clock fields, every
+# output file (md5), the exit status and stderr. Also compares `stereovp scene` outputs.
+# Usage: scripts/check_identical.sh REF_BIN NEW_BIN [--quick]
+#   REF_BIN  a stereovp built from the commit before the change (e.g. a copy of build/bin/stereovp)
+#   --quick  only the first five configurations (a minute instead of several)
+set -uo pipefail
+if [ $# -lt 2 ]; then
+  echo "usage: $0 REF_BIN NEW_BIN [--quick]" >&2
+  exit 2
+fi
+REF=$1 NEW=$2 QUICK=${3:-}
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+
+# name|arguments of `stereovp run` (all on the built-in scene unless they say otherwise)
+CASES=(
+  "default|"
+  "arch1_model|--arch 1 --core model --frames 2"
+  "arch5_rtl|--arch 5 --core rtl --frames 2"
+  "arch1_rtl|--arch 1 --core rtl --frames 2"
+  "fw_boot|--firmware boot_capture"
+  "request|--frames 2 --set memory.policy=request"
+  "fixed_priority|--frames 2 --set memory.policy=fixed-priority"
+  "single_layout|--frames 3 --set memory.layout=single"
+  "small|--frames 3 --set input.scene_width=320 --set input.scene_height=240"
+  "noise_offset|--frames 2 --set camera.read_noise_sigma=3.0 --set camera.left.vertical_offset=2"
+  "binning1|--frames 2 --set camera.binning=1 --set input.scene_width=320 --set input.scene_height=240"
+  "fw_double|--firmware double_buffer"
+  "fw_spare|--firmware spare_port_traffic"
+  "arch3_model|--arch 3 --frames 2 --threshold 0"
+)
+[ "$QUICK" = "--quick" ] && CASES=("${CASES[@]:0:5}")
+
+fail=0
+run_one() {  # bin dir args...
+  local bin=$1 dir=$2
+  shift 2
+  mkdir -p "$dir"
+  "$bin" run --quiet --out "$dir/out" "$@" >"$dir/stdout" 2>"$dir/stderr"
+  echo $? >"$dir/rc"
+  if [ -f "$dir/out/stats.json" ]; then
+    python3 - "$dir/out/stats.json" >"$dir/stats" <<'PY'
+import json, sys
+def strip(v):
+    if isinstance(v, dict):
+        return {k: strip(x) for k, x in v.items() if k not in ("wall_s", "sim_to_wall")}
+    if isinstance(v, list):
+        return [strip(x) for x in v]
+    return v
+print(json.dumps(strip(json.load(open(sys.argv[1]))), indent=1, sort_keys=True))
+PY
+    rm "$dir/out/stats.json"
+  fi
+  (cd "$dir/out" 2>/dev/null && find . -type f | sort | xargs -r md5sum) >"$dir/files"
+}
+
+for c in "${CASES[@]}"; do
+  name=${c%%|*}
+  args=${c#*|}
+  # shellcheck disable=SC2086
+  run_one "$REF" "$T/ref/$name" $args
+  # shellcheck disable=SC2086
+  run_one "$NEW" "$T/new/$name" $args
+  diffs=""
+  for f in rc stderr stdout stats files; do
+    cmp -s "$T/ref/$name/$f" "$T/new/$name/$f" || diffs="$diffs $f"
+  done
+  if [ -n "$diffs" ]; then
+    echo "DIFFER  $name ($args):$diffs"
+    for f in $diffs; do diff "$T/ref/$name/$f" "$T/new/$name/$f" | head -8; done
+    fail=1
+  else
+    echo "same    $name (exit $(cat "$T/ref/$name/rc"))"
+  fi
+done
+
+# The scene generator on several seeds, sizes and ranges.
+for s in "1 640 480 64" "7 320 240 32" "3 101 77 16"; do
+  read -r seed w h d <<<"$s"
+  "$REF" scene --out "$T/sr" --seed "$seed" --width "$w" --height "$h" --range "$d" >/dev/null
+  "$NEW" scene --out "$T/sn" --seed "$seed" --width "$w" --height "$h" --range "$d" >/dev/null
+  if diff -r "$T/sr" "$T/sn" >/dev/null; then echo "same    scene $s"; else echo "DIFFER  scene $s"; fail=1; fi
+  rm -rf "$T/sr" "$T/sn"
+done
+
+[ $fail = 0 ] && echo "check_identical: all identical" || echo "check_identical: DIFFERENCES"
+exit $fail
