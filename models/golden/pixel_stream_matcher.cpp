@@ -6,6 +6,7 @@
 #include <string>
 
 #include "errors.h"
+#include "matcher.h"
 
 namespace stereovp::golden {
 
@@ -18,12 +19,47 @@ PixelStreamMatcher::PixelStreamMatcher(int width, int height, const MatchParams&
   const size_t n = size_t(width) * size_t(height);
   left_.assign(n, 0);
   right_.assign(n, 0);
-  right_mirror_.assign(n, 0);
   out_.assign(n, 0);
+  if (params.window <= kMaxStreamWindow16) {
+    // The instruction set SadMatcher chose (or a test forced with select_kernel()).
+    const std::string isa = SadMatcher::kernel_name();
+    for (const StreamKernel* k : {&generic::kStreamKernel, &avx2::kStreamKernel, &avx512::kStreamKernel})
+      if (isa == k->name) kernel_ = k;
+    stride_ = (params.range + kernel_->lanes - 1) / kernel_->lanes * kernel_->lanes;
+    col16_sad_.assign(size_t(width) * size_t(stride_), 0);
+    col16_sim_.assign(size_t(width) * size_t(stride_), 0);
+    // The kernel reads whole vectors of mirrored right pixels: up to stride_ bytes past a row.
+    right_mirror_.assign(n + size_t(stride_), 0);
+    return;
+  }
+  right_mirror_.assign(n, 0);
   col_sad_.assign(size_t(width) * size_t(params.range), 0);
   col_sim_.assign(size_t(width) * size_t(params.range), 0);
   sum_sad_.assign(size_t(params.range), 0);
   sum_sim_.assign(size_t(params.range), 0);
+}
+
+// The vector path: pixel (x_, y_) is in; its column for every d, then (once w columns are in)
+// output pixel (x_ - r, y_ - r).
+void PixelStreamMatcher::column_select16() {
+  const int w = p_.window, W = width_, c = x_, row = y_;
+  uint16_t* cs = &col16_sad_[size_t(c) * size_t(stride_)];
+  uint16_t* cm = &col16_sim_[size_t(c) * size_t(stride_)];
+  // rn[d] == right(row, c - d), read forward from the mirrored row.
+  auto left = [&](int y) { return int(left_[size_t(y) * size_t(W) + size_t(c)]); };
+  auto mirror = [&](int y) { return &right_mirror_[size_t(y) * size_t(W) + size_t(W - 1 - c)]; };
+  if (row == w - 1) {  // the first full window: from scratch
+    std::fill(cs, cs + stride_, uint16_t(0));
+    std::fill(cm, cm + stride_, uint16_t(0));
+    for (int y = 0; y < w; ++y) kernel_->column(left(y), mirror(y), 0, nullptr, p_.threshold, stride_, cs, cm);
+  } else {
+    kernel_->column(left(row), mirror(row), left(row - w), mirror(row - w), p_.threshold, stride_, cs, cm);
+  }
+  if (c < w - 1) return;
+  const int x = c - r_, y = row - r_;
+  const int n = std::min(p_.range - 1, x - r_) + 1;  // candidates 0 .. n-1
+  const size_t first = size_t(c - w + 1) * size_t(stride_);
+  out_[size_t(y) * size_t(W) + size_t(x)] = kernel_->select(&col16_sad_[first], &col16_sim_[first], w, stride_, n);
 }
 
 void PixelStreamMatcher::reset() {
@@ -32,7 +68,7 @@ void PixelStreamMatcher::reset() {
   std::fill(out_.begin(), out_.end(), 0);
 }
 
-// Column sums at column c over rows row-w+1 .. row, for every candidate d with c - d >= 0:
+// The scalar path (w > 15). Column sums at column c over rows row-w+1 .. row, for every candidate d with c - d >= 0:
 // from scratch on the first full window, then incrementally (add the entering row, subtract
 // the leaving one), exactly like the row-major golden matcher.
 void PixelStreamMatcher::column(int c, int row) {
@@ -123,7 +159,9 @@ void PixelStreamMatcher::push(uint8_t left, uint8_t right) {
   left_[i] = left;
   right_[i] = right;
   right_mirror_[size_t(y_) * size_t(width_) + size_t(width_ - 1 - x_)] = right;
-  if (y_ >= p_.window - 1) {
+  if (kernel_) {
+    if (y_ >= p_.window - 1) column_select16();
+  } else if (y_ >= p_.window - 1) {
     column(x_, y_);
     if (x_ >= p_.window - 1) select(x_, y_);
   }

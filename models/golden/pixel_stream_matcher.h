@@ -6,10 +6,13 @@
 // r*W + r + 4 steps, so that pixel has always arrived). Per pixel it updates the column sums of
 // SAD and SIM for every d (the golden matcher's row-major loop turned column-major), then sums w
 // columns and takes the minimum of packed (SAD, w*w - SIM, d) keys, so the tie rule is exact.
+// For w <= 15 that runs over d in 16-bit vector lanes (stream_kernel.inc, the instruction set
+// SadMatcher::kernel_name() names at construction); wider windows use the scalar 32-bit loops.
 #include <cstdint>
 #include <vector>
 
 #include "arch.h"
+#include "stream_kernel.h"
 
 namespace stereovp::golden {
 
@@ -26,8 +29,11 @@ class PixelStreamMatcher {
   // (min(x + r, W - 1), min(y + r, H - 1)) was pushed.
   uint8_t disparity(int x, int y) const { return out_[size_t(y) * size_t(width_) + size_t(x)]; }
   const std::vector<uint8_t>& output() const { return out_; }
+  // The inner loops in use: "generic", "avx2" or "avx512" (w <= 15), "scalar" otherwise.
+  const char* kernel_name() const { return kernel_ ? kernel_->name : "scalar"; }
 
  private:
+  void column_select16();
   void column(int c, int row);
   void select(int c, int row);
   int width_, height_;
@@ -39,6 +45,10 @@ class PixelStreamMatcher {
   std::vector<uint8_t> right_mirror_;  // each row of right_ reversed: column()'s loop over d reads forward
   std::vector<uint32_t> col_sad_, col_sim_;  // [column][d]: sums over the w rows ending at the current row
   std::vector<uint32_t> sum_sad_, sum_sim_;  // per d, window sums of the pixel being selected
+  // The vector path (w <= 15): kernel_ is null for wider windows.
+  const StreamKernel* kernel_ = nullptr;
+  int stride_ = 0;                              // lanes per column: the range padded to whole vectors
+  std::vector<uint16_t> col16_sad_, col16_sim_;  // [column][stride]
 };
 
 }  // namespace stereovp::golden

@@ -175,6 +175,36 @@ TEST(PixelStreamMatcher, AgreesWithGoldenAndIsFinalAtPixelXPlusRYPlusR) {
   }
 }
 
+// Every instruction-set variant of the streaming kernel against the literal spec: each
+// architecture's window and range, thresholds at both ends, odd widths narrower and wider than D
+// (a partial last vector of candidates), and a second frame after reset() so that stale lanes
+// from the first frame cannot leak into the second.
+TEST(PixelStreamMatcher, EveryKernelAgreesWithNaiveForEachArchitecture) {
+  std::mt19937 rng(23);
+  for (const auto& kernel : golden::SadMatcher::available_kernels()) {
+    golden::SadMatcher::select_kernel(kernel);
+    for (const auto& a : golden::kArchitectures)
+      for (int T : {0, 10, 255})
+        for (const auto& [W, H] : std::vector<std::pair<int, int>>{{a.window, a.window}, {37, 9}, {a.range + 7, 13}, {133, 11}}) {
+          const golden::MatchParams params{a.window, a.range, T};
+          golden::PixelStreamMatcher m(W, H, params);
+          ASSERT_EQ(std::string(m.kernel_name()), kernel);
+          for (bool smooth : {false, true}) {
+            const GrayPair p = stereovp::testing::random_pair(rng, W, H, a.range, smooth);
+            const auto want = stereovp::testing::naive_match(p.left, p.right, W, H, a.window, a.range, T);
+            m.reset();
+            for (size_t i = 0; i < p.left.size(); ++i) m.push(p.left[i], p.right[i]);
+            expect_same(want, m.output(), W,
+                        kernel + " arch " + std::to_string(a.id) + " T=" + std::to_string(T) + " " +
+                            std::to_string(W) + "x" + std::to_string(H) + (smooth ? " smooth" : " noisy"));
+          }
+        }
+  }
+  golden::SadMatcher::select_kernel(golden::SadMatcher::available_kernels().back());
+  const golden::PixelStreamMatcher wide(17, 17, golden::MatchParams{17, 32, 10});
+  EXPECT_STREQ(wide.kernel_name(), "scalar");
+}
+
 TEST(PixelStreamMatcher, MiddleburyArch5) {
   const GrayPair p = stereovp::testing::middlebury_pair("cones");
   const auto params = golden::params_for_arch(5);

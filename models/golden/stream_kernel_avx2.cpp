@@ -1,0 +1,2 @@
+#define SVP_ISA avx2
+#include "stream_kernel.inc"

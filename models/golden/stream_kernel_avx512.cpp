@@ -1,0 +1,2 @@
+#define SVP_ISA avx512
+#include "stream_kernel.inc"

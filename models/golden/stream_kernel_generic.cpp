@@ -1,0 +1,2 @@
+#define SVP_ISA generic
+#include "stream_kernel.inc"
