@@ -16,26 +16,33 @@ class PuFifoDriver::Side : public mem::SideSchedule {
  public:
   Side(PuFifoDriver& d, const char* name) : d_(d), name_(name) {}
   std::uint64_t next_request(std::uint64_t e) override {
-    if (q_.empty()) d_.advance();
-    if (q_.empty()) return d_.frame_limit_ && d_.started_ >= d_.frame_limit_ && !d_.running_ ? mem::kNever
-                                                                                              : mem::kNotYetKnown;
-    if (q_.front().edge < e) throw std::logic_error(std::string("PU driver: ") + name_ + " access went backwards");
-    return q_.front().edge;
+    if (empty()) d_.advance();
+    if (empty()) return d_.frame_limit_ && d_.started_ >= d_.frame_limit_ && !d_.running_ ? mem::kNever
+                                                                                          : mem::kNotYetKnown;
+    if (front().edge < e) throw std::logic_error(std::string("PU driver: ") + name_ + " access went backwards");
+    return front().edge;
   }
   std::uint64_t horizon() const override { return d_.next_edge_ ? d_.next_edge_ - 1 : 0; }
-  std::uint32_t data(std::uint64_t) override { return q_.empty() ? 0 : q_.front().word; }
+  std::uint32_t data(std::uint64_t) override { return empty() ? 0 : front().word; }
   void outcome(std::uint64_t, std::uint64_t edge, bool accepted, std::uint32_t word) override {
     // The driver computed the same flag as the FIFO: a refusal or another word means the two
     // views of the FIFO diverged -- a modelling bug, never a silent loss.
-    if (q_.empty() || q_.front().edge != edge || !accepted)
+    if (empty() || front().edge != edge || !accepted)
       throw std::logic_error(std::string("PU driver: ") + name_ + " access at edge " + std::to_string(edge) +
                              (accepted ? " was not logged" : " was refused by the FIFO"));
-    if (q_.front().is_read && word != q_.front().word)
+    if (front().is_read && word != front().word)
       throw std::logic_error(std::string("PU driver: ") + name_ + " read a different word than the FIFO delivered");
-    q_.pop_front();
+    if (++head_ == q_.size()) q_.clear(), head_ = 0;
   }
   bool hold() const override { return false; }
-  void log(uint64_t edge, uint32_t word, bool is_read) { q_.push_back({edge, word, is_read}); }
+  void log(uint64_t edge, uint32_t word, bool is_read) {
+    // A vector with a moving head: the consumed prefix is dropped once it is half the storage.
+    if (head_ >= kCompactAt && 2 * head_ >= q_.size()) {
+      q_.erase(q_.begin(), q_.begin() + std::ptrdiff_t(head_));
+      head_ = 0;
+    }
+    q_.push_back({edge, word, is_read});
+  }
 
  private:
   struct Access {
@@ -43,9 +50,13 @@ class PuFifoDriver::Side : public mem::SideSchedule {
     uint32_t word;
     bool is_read;
   };
+  static constexpr size_t kCompactAt = 1024;
+  bool empty() const { return head_ == q_.size(); }
+  const Access& front() const { return q_[head_]; }
   PuFifoDriver& d_;
   const char* name_;
-  std::deque<Access> q_;
+  std::vector<Access> q_;
+  size_t head_ = 0;  // q_[head_] is the oldest access not yet taken by the FIFO
 };
 
 PuFifoDriver::PuFifoDriver(const Config& cfg, AsyncFifo* left, AsyncFifo* right, AsyncFifo* out)
@@ -75,25 +86,33 @@ PuFifoDriver::~PuFifoDriver() = default;
 // Flags as the core sees them at edge c (the registered flags after edge c-1), in the FIFO's
 // closed form (async_fifo.h): empty iff own reads == writes synchronized, i.e. before t(c-3);
 // full iff own writes - reads before t(c-3) == depth. sync_ps = t(c-3), kNever for c < 3 (reset
-// synchronizers: nothing seen yet).
-bool PuFifoDriver::empty_at(AsyncFifo* f, uint64_t reads, uint64_t c, ps_t sync_ps) const {
+// synchronizers: nothing seen yet). `seen` is the other side's count at an earlier edge: counts
+// only grow with time and own accesses by at most one per edge, so while the flag is clear
+// against `seen` it is clear now, and the FIFO's log is searched only when it may be set.
+bool PuFifoDriver::empty_at(AsyncFifo* f, uint64_t reads, uint64_t c, uint64_t& seen) const {
   if (c == 0) return true;
-  const uint64_t w = sync_ps != mem::kNever ? f->count_before(AsyncFifo::kWrite, sync_ps) : 0;
-  return reads == w;
+  if (reads < seen) return false;
+  if (c >= 3) seen = f->count_before(AsyncFifo::kWrite, edge_.edge(c - 3));
+  return reads == seen;
 }
 
-bool PuFifoDriver::full_at(AsyncFifo* f, uint64_t writes, uint64_t c, ps_t sync_ps) const {
+bool PuFifoDriver::full_at(AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& seen) const {
   if (c == 0) return false;
-  const uint64_t r = sync_ps != mem::kNever ? f->count_before(AsyncFifo::kRead, sync_ps) : 0;
-  return writes - r == f->config().depth;
+  if (writes - seen < f->config().depth) return false;
+  if (c >= 3) seen = f->count_before(AsyncFifo::kRead, edge_.edge(c - 3));
+  return writes - seen == f->config().depth;
 }
 
 // Edge c needs every controller access before t(c-3): allowed while t(c-3) <= final.
 uint64_t PuFifoDriver::safe_edge_limit() {
   const ps_t f = controller_final_();
+  // Asked before every controller step, mostly with the same answer: keep the last limit.
+  if (have_memo_ && f == final_memo_) return limit_memo_;
+  have_memo_ = true;
+  final_memo_ = f;
   // Largest c with edge(c - 3) <= f, plus one.
   const uint64_t k = cfg_.clk.at_or_after(f + 1);  // first edge strictly after f
-  return k + 3;
+  return limit_memo_ = k + 3;
 }
 
 void PuFifoDriver::cycle() {
@@ -109,10 +128,9 @@ void PuFifoDriver::cycle() {
     start_high_ = true;
     current_ = PuFrameRecord{started_, c, 0, 0, fp.width, fp.height, fp.threshold};
   }
-  const ps_t sync_ps = c >= 3 ? edge_.edge(c - 3) : mem::kNever;  // one edge time for all three FIFOs
-  in_.l_empty = empty_at(left_, l_reads_, c, sync_ps);
-  in_.r_empty = empty_at(right_, r_reads_, c, sync_ps);
-  in_.o_full = full_at(out_, o_writes_, c, sync_ps);
+  in_.l_empty = empty_at(left_, l_reads_, c, l_writes_seen_);
+  in_.r_empty = empty_at(right_, r_reads_, c, r_writes_seen_);
+  in_.o_full = full_at(out_, o_writes_, c, o_reads_seen_);
   in_.l_rdata = in_.l_empty ? 0 : left_->word(l_reads_);
   in_.r_rdata = in_.r_empty ? 0 : right_->word(r_reads_);
   core_->set_inputs(in_);
@@ -128,7 +146,9 @@ void PuFifoDriver::cycle() {
     start_high_ = false;
     running_ = true;
     ++started_;
-  } else if (running_) {
+  } else if (running_ && o.o_winc) {
+    // The frame counter only counts at an edge that writes the frame's last word (stereo_pu.v,
+    // PuModelCore): no need to look at the outputs after any other edge.
     const PuOutputs after = core_->outputs();
     if (after.frame_count != frames_before) {
       running_ = false;

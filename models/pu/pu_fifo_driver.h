@@ -11,7 +11,6 @@
 // It only simulates a PU edge c once every controller access that can influence it -- those
 // before t(c-3) -- is final, so it never has to undo anything.
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -80,8 +79,8 @@ class PuFifoDriver {
   class Side;
   void cycle();
   uint64_t safe_edge_limit();  // first edge that may not be simulated yet
-  bool empty_at(mem::AsyncFifo* f, uint64_t reads, uint64_t c, mem::ps_t sync_ps) const;
-  bool full_at(mem::AsyncFifo* f, uint64_t writes, uint64_t c, mem::ps_t sync_ps) const;
+  bool empty_at(mem::AsyncFifo* f, uint64_t reads, uint64_t c, uint64_t& seen) const;
+  bool full_at(mem::AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& seen) const;
 
   Config cfg_;
   mem::EdgeCalc edge_;  // cfg_.clk (fixed)
@@ -95,6 +94,11 @@ class PuFifoDriver {
   uint64_t frame_limit_ = 0;
   uint64_t next_edge_ = 0;
   uint64_t l_reads_ = 0, r_reads_ = 0, o_writes_ = 0;
+  // The controller side's counts as last looked up (empty_at/full_at): a lower bound of the current.
+  uint64_t l_writes_seen_ = 0, r_writes_seen_ = 0, o_reads_seen_ = 0;
+  bool have_memo_ = false;  // safe_edge_limit(): the last controller time and its limit
+  mem::ps_t final_memo_ = 0;
+  uint64_t limit_memo_ = 0;
   PuInputs in_;
   bool running_ = false, start_high_ = false, in_advance_ = false;
   uint64_t started_ = 0, busy_cycles_ = 0, stall_total_ = 0;
