@@ -4,6 +4,9 @@
 // AVX2 and AVX-512BW code. Wrap-around in the unsigned accumulators is intended and exact.
 #include <cstdint>
 #include <cstring>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 #include "stream_kernel.h"
 
@@ -42,8 +45,20 @@ inline void store(void* p, const V& v) {
   std::memcpy(p, &v, sizeof v);
 }
 
+// kLanes bytes widened to 16-bit lanes. GCC 12 builds __builtin_convertvector from 128-bit
+// pieces; one vpmovzxbw does it on AVX2 and AVX-512BW.
+inline i16v widen(const uint8_t* r) {
+#if defined(__AVX512BW__)
+  return i16v(_mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(r))));
+#elif defined(__AVX2__)
+  return i16v(_mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(r))));
+#else
+  return __builtin_convertvector(load<u8v>(r), i16v);
+#endif
+}
+
 inline i16v absdiff(int16_t l, const uint8_t* r) {
-  const i16v d = __builtin_convertvector(load<u8v>(r), i16v) - l;
+  const i16v d = widen(r) - l;
   return d < 0 ? -d : d;
 }
 
