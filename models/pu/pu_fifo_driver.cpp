@@ -78,6 +78,8 @@ PuFifoDriver::PuFifoDriver(const Config& cfg, AsyncFifo* left, AsyncFifo* right,
                      out_->last_direct_ps(AsyncFifo::kRead)});
   };
   start_gate_ = [](uint64_t, uint64_t) { return true; };
+  // The Verilated RTL is clocked at every edge regardless (its trace shows them all).
+  idle_edges_are_noops_ = cfg.core == "model";
   in_.rst = true;  // edges 0 and 1 reset the core
 }
 
@@ -127,6 +129,11 @@ void PuFifoDriver::cycle() {
     in_.threshold = uint8_t(fp.threshold);
     start_high_ = true;
     current_ = PuFrameRecord{started_, c, 0, 0, fp.width, fp.height, fp.threshold};
+  } else if (idle_edges_are_noops_ && !in_.rst && !running_) {
+    // Between frames the model core has nothing pending and no start: an edge changes none of
+    // its registers or outputs (PuModelCore::clock), so it is not evaluated at all.
+    ++next_edge_;
+    return;
   }
   in_.l_empty = empty_at(left_, l_reads_, c, l_writes_seen_);
   in_.r_empty = empty_at(right_, r_reads_, c, r_writes_seen_);
