@@ -31,7 +31,7 @@ PuOutputs PuModelCore::outputs() const {
   o.done = done_;
   o.frame_count = frames_;
   o.stall_count = stalls_;
-  const bool word_in = (xi_ % 4 == 3) || (xi_ == wm1_);
+  const bool word_in = ((xi_ & 3) == 3) || (xi_ == wm1_);
   o.l_rinc = enable() && in_act_ && word_in;
   o.r_rinc = o.l_rinc;
   o.o_winc = pend_ && !in_.o_full;
@@ -85,7 +85,7 @@ void PuModelCore::clock() {
   }
   if (!en) return;
   if (in_act_) {
-    const int sh = 8 * (xi_ % 4);
+    const int sh = 8 * (xi_ & 3);
     matcher_->push(uint8_t(in_.l_rdata >> sh), uint8_t(in_.r_rdata >> sh));
     if (xi_ == wm1_ && yi_ == hm1_) in_act_ = false;
     if (xi_ == wm1_) {
@@ -108,13 +108,13 @@ void PuModelCore::clock() {
   }
   const uint32_t v = border ? 0 : matcher_->disparity(xo_, yo_);
   uint32_t word_cur;
-  switch (xo_ % 4) {
+  switch (xo_ & 3) {
     case 0: word_cur = v; break;
     case 1: word_cur = (v << 8) | (acc_ & 0xFF); break;
     case 2: word_cur = (v << 16) | (acc_ & 0xFFFF); break;
     default: word_cur = (v << 24) | (acc_ & 0xFFFFFF); break;
   }
-  const bool word_out = (xo_ % 4 == 3) || (xo_ == wm1_);
+  const bool word_out = ((xo_ & 3) == 3) || (xo_ == wm1_);
   if (word_out) {
     wdata_ = word_cur;
     pend_ = true;
