@@ -96,32 +96,34 @@ std::uint32_t MemCtrl::TlmBackend::read_word(int, std::uint32_t addr, std::uint6
 }
 
 void MemCtrl::TlmBackend::write_word(int, std::uint32_t addr, std::uint32_t data, std::uint32_t frame, std::uint64_t) {
-  wbuf_.push_back({addr, data, frame});
+  // Segments are cut as the words come: a new one at an address jump or a new frame.
+  if (segs_.empty() || addr != next_addr_ || frame != segs_.back().frame)
+    segs_.push_back({addr, frame, static_cast<std::uint32_t>(wdata_.size())});
+  wdata_.push_back(data);
+  next_addr_ = addr + 1;
 }
 
 void MemCtrl::TlmBackend::burst_done(int port, bool is_read, std::uint64_t, std::uint32_t words) {
   if (!is_read) {
-    std::vector<std::uint32_t>& seg = seg_;
-    std::size_t i = 0;
-    bool cont = false;
-    while (i < wbuf_.size()) {
-      std::size_t j = i + 1;
-      while (j < wbuf_.size() && wbuf_[j].addr == wbuf_[j - 1].addr + 1 && wbuf_[j].frame == wbuf_[i].frame) ++j;
-      seg.clear();
-      for (std::size_t k = i; k < j; ++k) seg.push_back(wbuf_[k].data);
-      transport(tlm::TLM_WRITE_COMMAND, wbuf_[i].addr, seg.data(), static_cast<unsigned>(seg.size()), cont,
-                SramTag{static_cast<std::uint8_t>(port), wbuf_[i].frame});
-      cont = true;
-      i = j;
+    for (std::size_t i = 0; i < segs_.size(); ++i) {
+      const Seg& g = segs_[i];
+      const std::uint32_t end = i + 1 < segs_.size() ? segs_[i + 1].first : static_cast<std::uint32_t>(wdata_.size());
+      transport(tlm::TLM_WRITE_COMMAND, g.addr, wdata_.data() + g.first, end - g.first, i > 0,
+                SramTag{static_cast<std::uint8_t>(port), g.frame});
     }
-    wbuf_.clear();
+    segs_.clear();
+    wdata_.clear();
   }
-  const Clock& clk = m_.engine_.config().clk;
   const std::uint64_t cycles = words + (is_read ? 2u : 1u);
   // The SSRAM's clock is its own configuration: compare cycle counts at the SRAM's period.
-  const sc_core::sc_time per = burst_delay_ / static_cast<double>(cycles);
-  const double ratio = per.to_seconds() * static_cast<double>(clk.hz);
-  if (ratio < 0.999 || ratio > 1.001) ++mismatches;  // SRAM cycles != controller cycles
+  // Nearly every burst costs cycles x the period already checked: then per (the rounded quotient
+  // below) is exactly that period and so is the verdict; only other delays take the sc_time path.
+  if (ok_period_ == 0 || burst_delay_.value() != ok_period_ * cycles) {
+    const sc_core::sc_time per = burst_delay_ / static_cast<double>(cycles);
+    const double ratio = per.to_seconds() * static_cast<double>(m_.engine_.config().clk.hz);
+    if (ratio < 0.999 || ratio > 1.001) ++mismatches;  // SRAM cycles != controller cycles
+    else ok_period_ = per.value();
+  }
   burst_delay_ = sc_core::SC_ZERO_TIME;
   in_read_burst_ = false;
 }

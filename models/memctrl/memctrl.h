@@ -64,12 +64,16 @@ class MemCtrl : public sc_core::sc_module {
     bool transport(tlm::tlm_command cmd, std::uint32_t word_addr, std::uint32_t* data, unsigned n,
                    bool continues, SramTag tag);
     MemCtrl& m_;
-    struct W { std::uint32_t addr, data, frame; };
-    std::vector<W> wbuf_;
-    std::vector<std::uint32_t> seg_;  // data of one write segment (kept: no allocation per burst)
+    // The open write burst: its data, and its contiguous address/frame segments (index of each
+    // one's first word in wdata_). Kept across bursts: no allocation per burst.
+    struct Seg { std::uint32_t addr, frame, first; };
+    std::vector<std::uint32_t> wdata_;
+    std::vector<Seg> segs_;
+    std::uint32_t next_addr_ = 0;  // address that would continue the last segment
     tlm::tlm_generic_payload gp_;
     SramBurstExt ext_;
     sc_core::sc_time burst_delay_ = sc_core::SC_ZERO_TIME;
+    std::uint64_t ok_period_ = 0;  // a per-cycle delay (sc_time ticks) that passed the check; 0: none yet
     bool in_read_burst_ = false;
     bool dmi_tried_ = false;
   };
