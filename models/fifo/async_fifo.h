@@ -127,6 +127,7 @@ class AsyncFifo {
     Times t;
     std::uint64_t base = 0;  // entries dropped from the front
     ps_t floor = 0;          // all dropped entries were < floor
+    mutable std::uint64_t hint = 0;  // last answer of count_lt_search (absolute): where to start
     std::uint64_t total() const { return base + t.size(); }
     std::uint64_t count_lt(ps_t x) const {
       // Inline the commonest answer, every entry before x (then x > floor: no history check).
@@ -162,9 +163,30 @@ class AsyncFifo {
     }
   }
   void accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);  // t = edge(s, k)
-  void maybe_gc();
+  // Called on every accept: the cheap size test first, the history trim only past the threshold.
+  void maybe_gc() {
+    if (log_[0].t.size() > kGcThreshold || log_[1].t.size() > kGcThreshold) gc_logs();
+  }
+  void gc_logs();
+  static constexpr std::size_t kGcThreshold = 1u << 16;
 
   ps_t edge(Side s, std::uint64_t k) const { return edge_[s].edge(k); }
+
+  // A flag or level is a function of k and the two logs only, and the controller asks the same
+  // one twice in a row (the stop test of burst cycle e, then the accept test of the access at
+  // e + 1): the last answer per side and kind, valid while no access was accepted since.
+  struct Memo {
+    std::int64_t k = -1;
+    std::uint64_t version = ~0ull;
+    unsigned value = 0;
+    bool hit(std::int64_t kk, std::uint64_t v) const { return k == kk && version == v; }
+    unsigned set(std::int64_t kk, std::uint64_t v, unsigned x) {
+      k = kk, version = v, value = x;
+      return x;
+    }
+  };
+  Memo flag_memo_[2], level_memo_[2];
+  std::uint64_t version_ = 0;  // bumped whenever a log changes (accept, history trim)
 
   Config cfg_;
   EdgeCalc edge_[2];  // cfg_.wclk, cfg_.rclk
