@@ -61,9 +61,13 @@ void Controller::frame_base(int p) {
 }
 
 bool Controller::has_work(int p, std::uint64_t x) {
-  AsyncFifo* f = fifos_[p];
-  if (!f || !cfg_.ports[p].enable) return false;
+  if (!fifos_[p] || !cfg_.ports[p].enable) return false;
   if (gate_cycle(p) > x) return false;
+  return condition(p, x);
+}
+
+bool Controller::condition(int p, std::uint64_t x) {
+  AsyncFifo* f = fifos_[p];
   const std::int64_t k = static_cast<std::int64_t>(x);
   const bool rd = is_read_port(p);
   switch (cfg_.policy) {
@@ -88,7 +92,8 @@ std::uint64_t Controller::earliest_work(int p, std::uint64_t from, std::uint64_t
   const std::uint64_t gate = gate_cycle(p);
   if (gate == kNever || gate >= limit) return kNever;
   from = std::max(from, gate);
-  if (has_work(p, from)) return from;
+  // Past the gate (asked once: its hook answers a frame the same way every time once known).
+  if (condition(p, from)) return from;
   const bool rd = is_read_port(p);
   // Without controller activity a port's condition is "the other side's accepted accesses that
   // crossed the synchronizer reach n": count(< t(x - lag)) >= n  <=>  x >= after(t_n) + lag.
@@ -119,7 +124,7 @@ std::uint64_t Controller::earliest_work(int p, std::uint64_t from, std::uint64_t
   const ps_t tn = f->attached_accept_time(static_cast<std::uint64_t>(n), t_limit);
   if (tn == kNever) return kNever;
   const std::uint64_t x = std::max(from, cfg_.clk.after(tn) + lag);
-  if (!has_work(p, x)) throw std::logic_error("memctrl: idle-jump prediction disagrees with the flags");
+  if (!condition(p, x)) throw std::logic_error("memctrl: idle-jump prediction disagrees with the flags");
   return x;
 }
 

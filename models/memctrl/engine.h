@@ -98,6 +98,7 @@ class Controller {
 
  private:
   bool has_work(int p, std::uint64_t x);
+  bool condition(int p, std::uint64_t x);  // has_work of a bound, enabled port past its gate
   std::uint64_t gate_cycle(int p);  // first cycle the port may start its next frame (0: not gated)
   void frame_base(int p);
   std::uint64_t earliest_work(int p, std::uint64_t from, std::uint64_t limit);  // kNever if none
