@@ -413,11 +413,21 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     w.frame_written = [&fb, &ctrl, c](uint32_t f, uint64_t e) { fb.frame_written(c, f, ctrl.edge(e + 1)); };
     engine.set_hooks(kCamPort[c], w);
     mem::PortHooks r;
-    r.frame_ready = [&fb, c](uint32_t n) { return fb.assign(c, n); };
+    // Asked at every controller decision on this port; once frame n has a buffer its answer is fixed.
+    r.frame_ready = [&fb, c, known = uint32_t(0), t = kNever](uint32_t n) mutable {
+      if (t == kNever || n != known) t = fb.assign(c, n), known = n;
+      return t;
+    };
     r.base_of_frame = [&fb, c](uint32_t n) { return fb.read_base(c, n); };
-    r.word_read = [&, c](uint32_t addr, uint32_t n, uint64_t e) {
+    // Per word read: the expected tag of PU frame n (a map look-up, fixed once assigned) is kept.
+    r.word_read = [&, c, tag_of = ~uint32_t(0), want = uint32_t(0)](uint32_t addr, uint32_t n, uint64_t e) mutable {
       const mem::SramTag tag = addr < mem::SramArray::kWords ? sram.array().tag(addr) : mem::SramTag{};
-      if (tag.port != kCamPort[c] || tag.frame != fb.expected_tag(c, n)) {
+      bool torn = tag.port != kCamPort[c];
+      if (!torn) {
+        if (n != tag_of) want = fb.expected_tag(c, n), tag_of = n;
+        torn = tag.frame != want;
+      }
+      if (torn) {
         auto& chk = pu_checks[n];
         if (chk.torn_words++ == 0) {
           ++torn_frames;
@@ -458,10 +468,14 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   // The PU starts frame n once both input frames of n are complete (seen through a synchronizer,
   // three PU clocks, like the FIFO flags).
   if (!fw) {
-    pu.set_start_gate([&](uint64_t edge, uint64_t n) {
+    // Asked at every idle PU edge: the two completion times of frame n are fixed once both are known.
+    pu.set_start_gate([&, pe = mem::EdgeCalc(puclk), known = kNever, l = kNever, r = kNever](uint64_t edge, uint64_t n) mutable {
       if (edge < 3) return false;
-      const ps_t seen = puclk.edge(edge - 3);
-      const ps_t l = fb.assign(0, uint32_t(n)), r = fb.assign(1, uint32_t(n));
+      const ps_t seen = pe.edge(edge - 3);
+      if (n != known || l == kNever || r == kNever) {
+        l = fb.assign(0, uint32_t(n)), r = fb.assign(1, uint32_t(n));
+        known = n;
+      }
       return l != kNever && r != kNever && l < seen && r < seen;
     });
     pu.set_frame_limit(uint64_t(frames));
@@ -512,7 +526,7 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     return m.limit = k > 4 ? k - 4 : 0;
   };
   memctrl.set_step_limit([&]() -> uint64_t {
-    dump();
+    if (!pending_dump.empty()) dump();
     pu.advance();
     uint64_t lim = limit_from(memo[0], pu_edges, pu.next_edge() ? pu.next_edge() - 1 : 0);
     lim = std::min(lim, limit_from(memo[1], cam_edges[0], cam[0]->horizon_edge()));
