@@ -12,34 +12,22 @@ constexpr ps_t kHistoryPs = 100'000'000'000ULL;  // 100 ms of accepted-access hi
 }  // namespace
 
 std::uint64_t AsyncFifo::Log::count_lt_search(ps_t x) const {
-  if (x < floor) throw std::logic_error("AsyncFifo: query older than the retained history");
+  // The floor as the trims on every accept would have left it (AsyncFifo::maybe_gc): a trim that
+  // pops nothing from a log above the threshold raises its floor to newest - history.
+  const bool trimmed = t.size() > kGcThreshold && newest > kHistoryPs;
+  if (x < floor || (trimmed && x < newest - kHistoryPs))
+    throw std::logic_error("AsyncFifo: query older than the retained history");
+  // Queries are almost always about the last few entries: gallop back from the end, then bisect.
   const std::size_t n = t.size();
   const ps_t* d = t.data();
   if (n == 0 || d[n - 1] < x) return base + n;
-  // The answer is the first index with d[i] >= x (one exists: d[n-1] >= x). The other side asks
-  // in time order, so start at the previous answer and gallop towards x, then bisect.
-  const std::size_t h = hint > base ? std::min<std::uint64_t>(hint - base, n - 1) : 0;
-  std::size_t lo, hi;  // d[lo - 1] < x (or lo == 0), d[hi] >= x
-  if (d[h] >= x) {
-    hi = h;
-    std::size_t step = 1;
-    while (hi >= step && d[hi - step] >= x) {
-      hi -= step;
-      step <<= 1;
-    }
-    lo = hi >= step ? hi - step : 0;
-  } else {
-    lo = h + 1;
-    std::size_t step = 1;
-    while (lo + step < n && d[lo + step - 1] < x) {
-      lo += step;
-      step <<= 1;
-    }
-    hi = std::min(lo + step - 1, n - 1);
+  std::size_t hi = n - 1, step = 1;  // d[hi] >= x
+  while (hi >= step && d[hi - step] >= x) {
+    hi -= step;
+    step <<= 1;
   }
-  const std::size_t i = static_cast<std::size_t>(std::lower_bound(d + lo, d + hi, x) - d);
-  hint = base + i;
-  return base + i;
+  const std::size_t lo = hi >= step ? hi - step : 0;  // d[lo] < x unless lo == 0
+  return base + static_cast<std::uint64_t>(std::lower_bound(d + lo, d + hi, x) - d);
 }
 
 void AsyncFifo::Log::gc(ps_t keep_from) {
@@ -72,33 +60,30 @@ void AsyncFifo::attach(Side s, SideSchedule* sched) {
 }
 
 std::uint64_t AsyncFifo::own_count(Side s, std::int64_t k) const {
-  return log_[s].count_le(edge(s, static_cast<std::uint64_t>(k)));
+  // Every own access is at time <= t(k) when the last one is at an edge <= k (edge times never
+  // decrease): the commonest case, without computing t(k).
+  return last_edge_[s] <= k ? log_[s].total() : log_[s].count_le(edge(s, static_cast<std::uint64_t>(k)));
 }
 
-std::uint64_t AsyncFifo::other_sync_count(Side s, std::int64_t k, int lag) const {
+std::uint64_t AsyncFifo::synced_count(Side s, std::int64_t k, int lag) {
   if (k < lag) return 0;  // synchronizer flops still hold their reset value
-  return log_[1 - s].count_lt(edge(s, static_cast<std::uint64_t>(k - lag)));
+  const Side o = static_cast<Side>(1 - s);
+  const ps_t t = edge(s, static_cast<std::uint64_t>(k - lag));
+  // Only one side can be attached: advancing o is all that advance_attached_to would do.
+  if (ext_[o].sched) advance_side(o, t);
+  return log_[o].count_lt(t);
 }
 
 bool AsyncFifo::flag_after(Side s, std::int64_t k) {
   if (k < 0) return s == kRead;  // reset: empty, not full
-  const Side o = static_cast<Side>(1 - s);
-  // Only one side can be attached: advancing o is all that advance_attached_to would do.
-  if (ext_[o].sched && k >= 2) advance_side(o, edge(s, static_cast<std::uint64_t>(k - 2)));
-  Memo& m = flag_memo_[s];
-  if (m.hit(k, version_)) return m.value != 0;
-  const std::uint64_t own = own_count(s, k), other = other_sync_count(s, k, 2);
-  return m.set(k, version_, s == kWrite ? own - other == cfg_.depth : own == other) != 0;
+  const std::uint64_t other = synced_count(s, k, 2), own = own_count(s, k);
+  return s == kWrite ? own - other == cfg_.depth : own == other;
 }
 
 unsigned AsyncFifo::level_after(Side s, std::int64_t k) {
   if (k < 0) return 0;
-  const Side o = static_cast<Side>(1 - s);
-  if (ext_[o].sched && k >= 1) advance_side(o, edge(s, static_cast<std::uint64_t>(k - 1)));
-  Memo& m = level_memo_[s];
-  if (m.hit(k, version_)) return m.value;
-  const std::uint64_t own = own_count(s, k), other = other_sync_count(s, k, 1);
-  return m.set(k, version_, static_cast<unsigned>(s == kWrite ? own - other : other - own));
+  const std::uint64_t other = synced_count(s, k, 1), own = own_count(s, k);
+  return static_cast<unsigned>(s == kWrite ? own - other : other - own);
 }
 
 bool AsyncFifo::wfull_after(std::int64_t k) { return flag_after(kWrite, k); }
@@ -110,26 +95,34 @@ void AsyncFifo::accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::u
   if (s == kWrite) {
     mem_[w_total() % cfg_.depth] = in & mask_;
     log_[kWrite].t.push_back(t);
-    ++version_;
+    if (log_[kWrite].t.size() == kGcThreshold + 1) update_gc_due();
+    last_edge_[kWrite] = static_cast<std::int64_t>(k);
     ++stats_.writes;
     stats_.high_water = std::max(stats_.high_water, level_after(kWrite, static_cast<std::int64_t>(k)));
   } else {
     if (out) *out = mem_[r_total() % cfg_.depth];
     log_[kRead].t.push_back(t);
-    ++version_;
+    if (log_[kRead].t.size() == kGcThreshold + 1) update_gc_due();
+    last_edge_[kRead] = static_cast<std::int64_t>(k);
     ++stats_.reads;
   }
+  log_[0].newest = log_[1].newest = std::max(log_[0].newest, t);
   maybe_gc();
 }
 
 void AsyncFifo::gc_logs() {
-  ++version_;  // the retained history (and with it what a query may ask) changes
   for (auto& l : log_) {
     if (l.t.size() <= kGcThreshold) continue;
-    const ps_t newest = std::max(log_[0].t.empty() ? 0 : log_[0].t.back(),
-                                 log_[1].t.empty() ? 0 : log_[1].t.back());
+    const ps_t newest = l.newest;
     if (newest > kHistoryPs) l.gc(newest - kHistoryPs);
   }
+  update_gc_due();
+}
+
+void AsyncFifo::update_gc_due() {
+  gc_due_ps_ = kNever;
+  for (const auto& l : log_)
+    if (l.t.size() > kGcThreshold) gc_due_ps_ = std::min(gc_due_ps_, l.t.front() + kHistoryPs);
 }
 
 bool AsyncFifo::step_attached(Side s, ps_t t_limit) {

@@ -126,8 +126,8 @@ class AsyncFifo {
   struct Log {
     Times t;
     std::uint64_t base = 0;  // entries dropped from the front
-    ps_t floor = 0;          // all dropped entries were < floor
-    mutable std::uint64_t hint = 0;  // last answer of count_lt_search (absolute): where to start
+    ps_t floor = 0;          // all dropped entries were < floor (and see count_lt_search)
+    ps_t newest = 0;         // newest accepted access of either log (kept by accept)
     std::uint64_t total() const { return base + t.size(); }
     std::uint64_t count_lt(ps_t x) const {
       // Inline the commonest answer, every entry before x (then x > floor: no history check).
@@ -152,7 +152,9 @@ class AsyncFifo {
   bool flag_after(Side s, std::int64_t k);
   unsigned level_after(Side s, std::int64_t k);
   std::uint64_t own_count(Side s, std::int64_t k) const;
-  std::uint64_t other_sync_count(Side s, std::int64_t k, int lag) const;
+  // Accesses of the other side that crossed the synchronizer by edge k of s (before t(k - lag)),
+  // evaluating an attached other side that far first.
+  std::uint64_t synced_count(Side s, std::int64_t k, int lag);
   bool step_attached(Side s, ps_t t_limit);  // one request; false if none before t_limit
   // Evaluates attached side a for its edges at times < t. Most queries find its pending request
   // already known and not before t (step_attached would return false): no call for those.
@@ -163,30 +165,19 @@ class AsyncFifo {
     }
   }
   void accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);  // t = edge(s, k)
-  // Called on every accept: the cheap size test first, the history trim only past the threshold.
+  // Called on every accept. A trim (gc_logs) pops only entries older than the newest access
+  // minus the history from a log above the threshold; until the newest access passes gc_due_ps_
+  // it would pop nothing and only raise the floor, which count_lt_search derives instead.
   void maybe_gc() {
-    if (log_[0].t.size() > kGcThreshold || log_[1].t.size() > kGcThreshold) gc_logs();
+    if (log_[0].newest > gc_due_ps_) gc_logs();
   }
   void gc_logs();
+  void update_gc_due();
   static constexpr std::size_t kGcThreshold = 1u << 16;
+  ps_t gc_due_ps_ = kNever;
 
   ps_t edge(Side s, std::uint64_t k) const { return edge_[s].edge(k); }
 
-  // A flag or level is a function of k and the two logs only, and the controller asks the same
-  // one twice in a row (the stop test of burst cycle e, then the accept test of the access at
-  // e + 1): the last answer per side and kind, valid while no access was accepted since.
-  struct Memo {
-    std::int64_t k = -1;
-    std::uint64_t version = ~0ull;
-    unsigned value = 0;
-    bool hit(std::int64_t kk, std::uint64_t v) const { return k == kk && version == v; }
-    unsigned set(std::int64_t kk, std::uint64_t v, unsigned x) {
-      k = kk, version = v, value = x;
-      return x;
-    }
-  };
-  Memo flag_memo_[2], level_memo_[2];
-  std::uint64_t version_ = 0;  // bumped whenever a log changes (accept, history trim)
 
   Config cfg_;
   EdgeCalc edge_[2];  // cfg_.wclk, cfg_.rclk
@@ -196,6 +187,7 @@ class AsyncFifo {
   Ext ext_[2];
   ps_t last_direct_ps_[2] = {0, 0};
   std::int64_t last_direct_edge_[2] = {-1, -1};
+  std::int64_t last_edge_[2] = {-1, -1};  // edge of each side's last accepted access
   FifoStats stats_;
 };
 
