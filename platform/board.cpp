@@ -401,6 +401,9 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   auto ctrl_time = [&] { return ctrl_edges.edge(engine.cycle()); };
 
   for (int c = 0; c < 2; ++c) cam[c]->set_controller_time(ctrl_time);
+  // Camera frames completed in SRAM: FrameBuffers::assign can turn from kNever into a buffer
+  // only after one more (the gates below skip asking it again until then).
+  uint64_t cam_frames_written[2] = {0, 0};
   for (int c = 0; c < 2 && !fw; ++c) {
     cam[c]->set_capture_gate([&fb, c](uint64_t f, ps_t t) {
       const bool go = fb.start_capture(c, t);
@@ -410,12 +413,16 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     });
     mem::PortHooks w;
     w.base_of_frame = [&fb, c](uint32_t f) { return fb.write_base(c, f); };
-    w.frame_written = [&fb, &ctrl, c](uint32_t f, uint64_t e) { fb.frame_written(c, f, ctrl.edge(e + 1)); };
+    w.frame_written = [&fb, &ctrl, &cam_frames_written, c](uint32_t f, uint64_t e) {
+      fb.frame_written(c, f, ctrl.edge(e + 1));
+      ++cam_frames_written[c];
+    };
     engine.set_hooks(kCamPort[c], w);
     mem::PortHooks r;
     // Asked at every controller decision on this port; once frame n has a buffer its answer is fixed.
-    r.frame_ready = [&fb, c, known = uint32_t(0), t = kNever](uint32_t n) mutable {
-      if (t == kNever || n != known) t = fb.assign(c, n), known = n;
+    r.frame_ready = [&fb, &written = cam_frames_written[c], c, known = uint32_t(0), t = kNever,
+                     seen = ~uint64_t(0)](uint32_t n) mutable {
+      if (n != known || (t == kNever && seen != written)) t = fb.assign(c, n), known = n, seen = written;
       return t;
     };
     r.base_of_frame = [&fb, c](uint32_t n) { return fb.read_base(c, n); };
@@ -469,12 +476,15 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
   // three PU clocks, like the FIFO flags).
   if (!fw) {
     // Asked at every idle PU edge: the two completion times of frame n are fixed once both are known.
-    pu.set_start_gate([&, pe = mem::EdgeCalc(puclk), known = kNever, l = kNever, r = kNever](uint64_t edge, uint64_t n) mutable {
+    pu.set_start_gate([&, pe = mem::EdgeCalc(puclk), known = kNever, l = kNever, r = kNever,
+                       written = std::array<uint64_t, 2>{~uint64_t(0), ~uint64_t(0)}](uint64_t edge, uint64_t n) mutable {
       if (edge < 3) return false;
       const ps_t seen = pe.edge(edge - 3);
-      if (n != known || l == kNever || r == kNever) {
+      const bool stale = (l == kNever && written[0] != cam_frames_written[0]) ||
+                         (r == kNever && written[1] != cam_frames_written[1]);
+      if (n != known || stale) {
         l = fb.assign(0, uint32_t(n)), r = fb.assign(1, uint32_t(n));
-        known = n;
+        known = n, written = {cam_frames_written[0], cam_frames_written[1]};
       }
       return l != kNever && r != kNever && l < seen && r < seen;
     });
