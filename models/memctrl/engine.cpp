@@ -204,7 +204,8 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
         else cont = f->wlevel_after(k) + pend.size() < depth_;
       }
       // A frame the board top has not released yet ends the burst at the frame boundary.
-      if (cont && gate_cycle(p) > a + 1) cont = false;
+      // (Gated only at a frame start: the common mid-frame word skips the hook call.)
+      if (cont && g.at_frame_start() && gate_cycle(p) > a + 1) cont = false;
       if (!cont) break;
       ++a;
     }
