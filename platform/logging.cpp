@@ -1,5 +1,6 @@
 #include "logging.h"
 
+#include <iostream>
 #include <map>
 
 namespace stereovp::platform {
@@ -20,6 +21,22 @@ void apply(const std::string& type, int level) {
   sc_report_handler::set_actions(type.c_str(), SC_WARNING, level <= 2 ? SC_DISPLAY : SC_DO_NOTHING);
 }
 
+// SystemC's default handler adds "In file: <source>:<line>" to warnings; for the platform's own
+// messages that is always this file (and a build-dependent path), so it is dropped. Reports of
+// SystemC itself keep it.
+void report_handler(const sc_core::sc_report& rep, const sc_core::sc_actions& actions) {
+  using namespace sc_core;
+  if ((actions & SC_DISPLAY) && std::string(rep.get_file_name()) == __FILE__) {
+    std::string msg = sc_report_compose_message(rep);
+    const std::size_t at = msg.find("\nIn file: ");
+    if (at != std::string::npos) msg.erase(at, msg.find('\n', at + 1) - at);
+    std::cout << std::endl << msg << std::endl;
+    sc_report_handler::default_handler(rep, actions & ~SC_DISPLAY);
+    return;
+  }
+  sc_report_handler::default_handler(rep, actions);
+}
+
 int default_level = 2;
 std::map<std::string, int> module_level;
 
@@ -33,6 +50,7 @@ void ensure(const std::string& module) {
 }  // namespace
 
 void configure_logging(const nlohmann::json& cfg) {
+  sc_core::sc_report_handler::set_handler(report_handler);
   default_level = rank(cfg["log"]["level"].get<std::string>());
   module_level.clear();
   for (auto it = cfg["log"]["modules"].begin(); it != cfg["log"]["modules"].end(); ++it) {

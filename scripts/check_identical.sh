@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Equivalence check for speed work: runs two stereovp binaries on the same set of configurations
 # and fails unless every run is bit-identical -- stats.json without its wall-clock fields, every
-# output file (md5), the exit status and stderr. Also compares `stereovp scene` outputs.
+# output file (md5), the exit status, stdout (less SystemC's build-path lines) and stderr.
+# Also compares `stereovp scene` outputs.
 # Usage: scripts/check_identical.sh REF_BIN NEW_BIN [--quick]
 #   REF_BIN  a stereovp built from the commit before the change (e.g. a copy of build/bin/stereovp)
 #   --quick  only the first five configurations (a minute instead of several)
@@ -38,8 +39,10 @@ run_one() {  # bin dir args...
   local bin=$1 dir=$2
   shift 2
   mkdir -p "$dir"
-  "$bin" run --quiet --out "$dir/out" "$@" >"$dir/stdout" 2>"$dir/stderr"
+  "$bin" run --quiet --out "$dir/out" "$@" >"$dir/stdout.raw" 2>"$dir/stderr"
   echo $? >"$dir/rc"
+  # SystemC's "In file: <source path>" lines depend on where the binary was built, not on the run.
+  grep -v '^In file: ' "$dir/stdout.raw" >"$dir/stdout"
   if [ -f "$dir/out/stats.json" ]; then
     python3 - "$dir/out/stats.json" >"$dir/stats" <<'PY'
 import json, sys
