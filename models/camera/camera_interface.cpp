@@ -14,13 +14,19 @@ void CameraInterface::convert_line(D5mSensor& sensor, const cv::Mat& source, int
   sensor.read_row(source, 2 * p + 1, blue_row_.data());
   out.line = p;
   out.gray.resize(size_t(gw));
-  for (int q = 0; q < gw; ++q)
-    out.gray[size_t(q)] = golden::camera_gray_from_bayer12(red_row_[size_t(2 * q + 1)], blue_row_[size_t(2 * q + 1)],
-                                                           blue_row_[size_t(2 * q)]);
+  const uint16_t* red = red_row_.data();
+  const uint16_t* blue = blue_row_.data();
+  uint8_t* gray = out.gray.data();
+  for (int q = 0; q < gw; ++q) gray[q] = golden::camera_gray_from_bayer12(red[2 * q + 1], blue[2 * q + 1], blue[2 * q]);
+  // Four pixels a word, pixel x at byte x % 4; the last word's missing bytes stay zero.
   const int nw = words_per_line(gw);
-  out.words.assign(size_t(nw), 0);
+  out.words.resize(size_t(nw));
   out.edges.resize(size_t(nw));
-  for (int q = 0; q < gw; ++q) out.words[size_t(q / 4)] |= uint32_t(out.gray[size_t(q)]) << (8 * (q % 4));
+  for (int k = 0; k < nw; ++k) {
+    uint32_t w = 0;
+    for (int b = 0; b < 4 && 4 * k + b < gw; ++b) w |= uint32_t(gray[4 * k + b]) << (8 * b);
+    out.words[size_t(k)] = w;
+  }
   const uint64_t row_edge = frame_start_edge + uint64_t(2 * p + 1) * g.row_pixclks;
   for (int k = 0; k < nw; ++k) out.edges[size_t(k)] = word_edge(row_edge, k, gw);
 }

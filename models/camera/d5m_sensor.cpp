@@ -89,6 +89,9 @@ void D5mSensor::latch() {
   l_.gain64[1] = gain_times_64(regs_.value(reg::kRedGain));
   l_.gain64[2] = gain_times_64(regs_.value(reg::kBlueGain));
   l_.gain64[3] = gain_times_64(regs_.value(reg::kGreen2Gain));
+  for (int slot = 0; slot < 4; ++slot)
+    for (uint32_t v8 = 0; v8 < 256; ++v8)
+      l_.sample_lut[slot][v8] = uint16_t(std::min<uint32_t>((v8 << 4) * l_.gain64[slot] / 64, 4095));
   l_.test_pattern = regs_.value(reg::kTestPatternControl);
   l_.tp_red = regs_.value(reg::kTestPatternRed);
   l_.tp_green = regs_.value(reg::kTestPatternGreen);
@@ -176,9 +179,12 @@ void D5mSensor::read_row(const cv::Mat& source_bgr, int row, uint16_t* samples) 
   const int dy = g.row_start / 2 + pair_row * (g.row_skip + 1) - options_.anchor_row / 2;
   const int sy = dy >= 0 ? dy / (g.row_skip + 1) : -1;
   const uint8_t* line = sy >= 0 && sy < source_bgr.rows ? source_bgr.ptr<uint8_t>(sy) : nullptr;
-  const int channels = source_bgr.channels(), cols = source_bgr.cols, step = g.column_skip + 1;
-  const int col0 = g.column_start / 2 - options_.anchor_column / 2;
-  const bool noise = options_.read_noise_sigma > 0;
+  const int channels = source_bgr.channels(), cols = source_bgr.cols;
+  if (!(options_.read_noise_sigma > 0)) {
+    read_row_noiseless(line, channels, cols, slot0, samples);
+    return;
+  }
+  const int step = g.column_skip + 1, col0 = g.column_start / 2 - options_.anchor_column / 2;
   // Columns 2q and 2q + 1 are one quad column: one source pixel.
   for (int c0 = 0; c0 < g.width; c0 += 2) {
     const int pair_col = g.mirror_column ? g.width / 2 - 1 - c0 / 2 : c0 / 2;
@@ -192,12 +198,38 @@ void D5mSensor::read_row(const cv::Mat& source_bgr, int row, uint16_t* samples) 
       const int slot = slot0 + (c & 1);
       uint32_t v12 = p ? uint32_t(channels == 1 ? p[0] : p[kChannel[slot]]) << 4 : 0;
       v12 = v12 * l_.gain64[slot] / 64;
-      if (noise) {
-        const double n = std::round(double(v12) + noise_(noise_rng_));
-        v12 = uint32_t(std::clamp(n, 0.0, 4095.0));
-      }
+      const double n = std::round(double(v12) + noise_(noise_rng_));
+      v12 = uint32_t(std::clamp(n, 0.0, 4095.0));
       samples[c] = uint16_t(std::min<uint32_t>(v12, 4095));
     }
+  }
+}
+
+// Without noise a sample depends only on its 8-bit source value and its slot: the latched
+// tables give it, and the quads that see no source pixel are 0. W is even (2 * ceil(...)), so
+// every quad column has both its samples.
+void D5mSensor::read_row_noiseless(const uint8_t* line, int channels, int cols, int slot0, uint16_t* samples) const {
+  const D5mGeometry& g = latched_;
+  const int half = g.width / 2, step = g.column_skip + 1;
+  std::fill(samples, samples + g.width, uint16_t(0));
+  if (!line) return;
+  // Quad pair_col sees source column dx / step with dx = col0 + pair_col * step (dx >= 0), which
+  // is pair_col + floor(col0 / step); dx >= 0 exactly when that is >= 0.
+  const int col0 = g.column_start / 2 - options_.anchor_column / 2;
+  const int off = col0 >= 0 ? col0 / step : -((-col0 + step - 1) / step);
+  const int lo = std::max(0, -off), hi = std::min(half, cols - off);  // pair columns that see a pixel
+  if (lo >= hi) return;
+  static constexpr int kChannel[4] = {1, 2, 0, 1};
+  const int ch_even = channels == 1 ? 0 : kChannel[slot0], ch_odd = channels == 1 ? 0 : kChannel[slot0 + 1];
+  const uint16_t* lut_even = l_.sample_lut[slot0];
+  const uint16_t* lut_odd = l_.sample_lut[slot0 + 1];
+  const uint8_t* p = line + size_t(lo + off) * size_t(channels);
+  // Mirrored, pair column pc is quad half - 1 - pc: walk the output backwards.
+  uint16_t* out = samples + 2 * (g.mirror_column ? half - 1 - lo : lo);
+  const ptrdiff_t out_step = g.mirror_column ? -2 : 2;
+  for (int pc = lo; pc < hi; ++pc, p += channels, out += out_step) {
+    out[0] = lut_even[p[ch_even]];
+    out[1] = lut_odd[p[ch_odd]];
   }
 }
 

@@ -83,9 +83,11 @@ class D5mSensor {
   // Register values a frame reads per sample, latched with the geometry at frame start.
   struct Latched {
     uint32_t gain64[4] = {64, 64, 64, 64};  // G1, R, B, G2 (gain x 64)
+    uint16_t sample_lut[4][256];             // per slot: the noiseless sample of an 8-bit value
     uint16_t test_pattern = 0, tp_red = 0, tp_green = 0, tp_blue = 0, tp_bar_width = 0;
   };
   void latch();
+  void read_row_noiseless(const uint8_t* line, int channels, int cols, int slot0, uint16_t* samples) const;
   Latched l_;
   SensorOptions options_;
   D5mRegisters regs_;
