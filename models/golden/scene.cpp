@@ -40,9 +40,10 @@ struct Texture {
   cv::Vec3b at(int y, int x) const {
     cv::Vec3b t;
     const uint64_t n = (uint64_t(y) * uint64_t(w) + uint64_t(x)) * 3;
-    const size_t cell = (size_t(y / kCell) * size_t(cw) + size_t(x / kCell)) * 3;
-    for (int c = 0; c < 3; ++c) {
-      const int noise = -45 + int(mix(s0 + (n + uint64_t(c) + 1) * kGamma) % 91u);  // Rng::uniform(-45, 45)
+    const size_t cell = (size_t(y) / kCell * size_t(cw) + size_t(x) / kCell) * 3;  // y, x >= 0
+    uint64_t z = s0 + (n + 1) * kGamma;  // the state before channel c's draw is z + c * kGamma
+    for (int c = 0; c < 3; ++c, z += kGamma) {
+      const int noise = -45 + int(mix(z) % 91u);  // Rng::uniform(-45, 45)
       t[c] = uint8_t(std::clamp(base[c] + coarse[cell + size_t(c)] + noise, 0, 255));
     }
     return t;
@@ -121,16 +122,21 @@ Scene make_scene(const SceneParams& params) {
   }
   for (auto& l : layers) l.texture = make_texture(rng, W + D, H);
 
-  // Visible layer of a left pixel, and of a right pixel (whose surface point is at x + d).
-  auto visible_left = [&](int x, int y) {
-    for (int k = int(layers.size()) - 1; k > 0; --k)
-      if (layers[size_t(k)].covers(x, y)) return k;
-    return 0;
-  };
-  auto visible_right = [&](int xr, int y) {
-    for (int k = int(layers.size()) - 1; k > 0; --k)
-      if (layers[size_t(k)].covers(xr + layers[size_t(k)].disparity, y)) return k;
-    return 0;
+  // Visible layer of each pixel of a row: the nearest (highest) layer above the background that
+  // covers it -- in the right view, whose surface point is at x + d. Painting the layers far to
+  // near over the x range each can cover leaves that layer; covers() stays the only test.
+  std::vector<uint8_t> left_k(static_cast<size_t>(W)), right_k(static_cast<size_t>(W));
+  auto paint_row = [&](int y, std::vector<uint8_t>& row, bool right_view) {
+    std::fill(row.begin(), row.end(), uint8_t(0));
+    for (size_t k = 1; k < layers.size(); ++k) {
+      const Layer& l = layers[k];
+      const int ly0 = l.disc ? l.cy - l.radius : l.y0, ly1 = l.disc ? l.cy + l.radius + 1 : l.y1;
+      if (y < ly0 || y >= ly1) continue;
+      const int shift = right_view ? l.disparity : 0;  // row x sees surface x + shift
+      const int lx0 = l.disc ? l.cx - l.radius : l.x0, lx1 = l.disc ? l.cx + l.radius + 1 : l.x1;
+      for (int x = std::max(0, lx0 - shift); x < std::min(W, lx1 - shift); ++x)
+        if (l.covers(x + shift, y)) row[size_t(x)] = uint8_t(k);
+    }
   };
 
   Scene s;
@@ -143,21 +149,26 @@ Scene make_scene(const SceneParams& params) {
   s.nonocc = cv::Mat::zeros(H, W, CV_8UC1);
   cv::Mat layer_map(H, W, CV_8UC1);
   for (int y = 0; y < H; ++y) {
+    paint_row(y, left_k, false);
+    paint_row(y, right_k, true);
+    cv::Vec3b* left = s.left.ptr<cv::Vec3b>(y);
+    cv::Vec3b* right = s.right.ptr<cv::Vec3b>(y);
+    uint8_t* gt = s.gt.ptr<uint8_t>(y);
+    uint8_t* nonocc = s.nonocc.ptr<uint8_t>(y);
+    uint8_t* map = layer_map.ptr<uint8_t>(y);
     for (int x = 0; x < W; ++x) {
-      const int k = visible_left(x, y);
+      const int k = left_k[size_t(x)];
       const Layer& l = layers[size_t(k)];
-      const cv::Vec3b c = l.texture.at(y, x);
-      s.left.at<cv::Vec3b>(y, x) = c;
-      layer_map.at<uint8_t>(y, x) = uint8_t(k);
+      left[x] = l.texture.at(y, x);
+      map[x] = uint8_t(k);
       const int xr = x - l.disparity;
-      if (xr >= 0 && visible_right(xr, y) == k) {
-        s.gt.at<uint8_t>(y, x) = uint8_t(l.disparity * s.gt_scale);
-        s.nonocc.at<uint8_t>(y, x) = 255;
+      if (xr >= 0 && right_k[size_t(xr)] == k) {
+        gt[x] = uint8_t(l.disparity * s.gt_scale);
+        nonocc[x] = 255;
         s.max_disparity = std::max(s.max_disparity, l.disparity);
       }
-      const int kr = visible_right(x, y);
-      const Layer& lr = layers[size_t(kr)];
-      s.right.at<cv::Vec3b>(y, x) = lr.texture.at(y, x + lr.disparity);
+      const Layer& lr = layers[size_t(right_k[size_t(x)])];
+      right[x] = lr.texture.at(y, x + lr.disparity);
     }
   }
   // Discontinuity band: within 4 px (Chebyshev) of a change of visible surface.
