@@ -91,7 +91,7 @@ nlohmann::json ScanoutStats::to_json() const {
   return j;
 }
 
-VgaScanout::VgaScanout(const ScanoutConfig& cfg) : cfg_(cfg), timing_(cfg.timing) {
+VgaScanout::VgaScanout(const ScanoutConfig& cfg) : cfg_(cfg), timing_(cfg.timing), slot_edge_(timing_.slot_edge(0)) {
   switch (cfg_.mode) {
     case DisplayMode::kDisparity:
     case DisplayMode::kLeft:
@@ -102,6 +102,7 @@ VgaScanout::VgaScanout(const ScanoutConfig& cfg) : cfg_(cfg), timing_(cfg.timing
     throw InputError("vga: number of disparities D = " + std::to_string(cfg_.num_disparities) +
                      " out of range (2..256; the display scales d by 255/(D-1))");
   if (!cfg_.png_pattern.empty()) cfg_.png_pattern = checked_png_pattern(cfg_.png_pattern);
+  set_frames(cfg_.frames);
   build_luts();
 }
 
@@ -169,14 +170,21 @@ void VgaScanout::end_after_frames(std::uint64_t n) {
   if (declared_ && horizon_ >= timing_.edge(n, 0, 0))
     throw std::logic_error("vga: end_after_frames(" + std::to_string(n) +
                            "): requests of that frame are already declared to the FIFO");
+  set_frames(n);
+}
+
+void VgaScanout::set_frames(std::uint64_t n) {
   cfg_.frames = n;
+  if (n == 0) return;
+  end_edge_ = timing_.edge(n, 0, 0);
+  last_read_edge_ = timing_.last_word_edge(n - 1);
 }
 
 // --- SideSchedule ---
 
 std::uint64_t VgaScanout::next_request(std::uint64_t e) {
   const std::uint64_t c = timing_.next_word_edge(e);
-  if (cfg_.frames != 0 && c >= timing_.edge(cfg_.frames, 0, 0)) return mem::kNever;
+  if (cfg_.frames != 0 && c >= end_edge_) return mem::kNever;
   if (!declared_ || c > horizon_) return mem::kNotYetKnown;
   return c;
 }
@@ -184,19 +192,18 @@ std::uint64_t VgaScanout::next_request(std::uint64_t e) {
 std::uint64_t VgaScanout::horizon() const {
   if (!declared_) return 0;
   if (horizon_ == mem::kNever) return mem::kNever;
-  if (cfg_.frames != 0 && horizon_ >= timing_.last_word_edge(cfg_.frames - 1)) return mem::kNever;
+  if (cfg_.frames != 0 && horizon_ >= last_read_edge_) return mem::kNever;
   return horizon_;
 }
 
 void VgaScanout::outcome(std::uint64_t /*seq*/, std::uint64_t edge, bool accepted, std::uint32_t word) {
-  const std::uint64_t expect = timing_.slot_edge(next_slot_);
-  if (edge != expect)
+  // The slot's frame, line and word advance with it (slot_edge() and the divisions only on error).
+  if (edge != slot_edge_)
     throw std::logic_error("vga: read outcome at edge " + std::to_string(edge) + ", expected the request at edge " +
-                           std::to_string(expect) + " (word slot " + std::to_string(next_slot_) + ")");
-  const std::uint64_t r = next_slot_ % VgaTiming::kWordsPerFrame;
-  const unsigned l = static_cast<unsigned>(r / VgaTiming::kWordsPerLine);
-  const unsigned x = static_cast<unsigned>(r % VgaTiming::kWordsPerLine) * VgaTiming::kPixelsPerWord;
-  if (r == 0) {
+                           std::to_string(timing_.slot_edge(next_slot_)) + " (word slot " + std::to_string(next_slot_) +
+                           ")");
+  const unsigned l = slot_line_, x = slot_word_ * VgaTiming::kPixelsPerWord;
+  if (l == 0 && x == 0) {
     if (raw_.empty()) {
       raw_.create(kH, kW, CV_8UC1);
       lost_.create(kH, kW, CV_8UC1);
@@ -209,10 +216,15 @@ void VgaScanout::outcome(std::uint64_t /*seq*/, std::uint64_t edge, bool accepte
   ++stats_.words_requested;
   if (accepted) {
     ++stats_.words_read;
+    const bool disparity = cfg_.mode == DisplayMode::kDisparity;
+    const unsigned d = cfg_.num_disparities;
+    unsigned out_of_range = 0;
     for (unsigned b = 0; b < VgaTiming::kPixelsPerWord; ++b) {
-      p[b] = static_cast<std::uint8_t>(word >> (8 * b));  // pixel x + b at byte b: little-endian
-      if (cfg_.mode == DisplayMode::kDisparity && p[b] >= cfg_.num_disparities) ++stats_.disparity_out_of_range;
+      const auto v = static_cast<std::uint8_t>(word >> (8 * b));  // pixel x + b at byte b: little-endian
+      p[b] = v;
+      out_of_range += disparity && v >= d;
     }
+    stats_.disparity_out_of_range += out_of_range;
   } else {
     std::fill(p, p + VgaTiming::kPixelsPerWord, 0);
     std::fill(m, m + VgaTiming::kPixelsPerWord, 255);
@@ -226,7 +238,14 @@ void VgaScanout::outcome(std::uint64_t /*seq*/, std::uint64_t edge, bool accepte
     ++frame_underflows_;
   }
   ++next_slot_;
-  if (r + 1 == VgaTiming::kWordsPerFrame) finish_frame();
+  slot_edge_ += VgaTiming::kPixelsPerWord;
+  if (++slot_word_ < VgaTiming::kWordsPerLine) return;
+  slot_word_ = 0;
+  slot_edge_ += VgaTiming::kHTotal - VgaTiming::kHActive;  // the rest of the line: blanking
+  if (++slot_line_ < VgaTiming::kVActive) return;
+  slot_line_ = 0;
+  slot_edge_ += std::uint64_t(VgaTiming::kVTotal - VgaTiming::kVActive) * VgaTiming::kHTotal;  // vertical blanking
+  finish_frame();
 }
 
 // --- results ---

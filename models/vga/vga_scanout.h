@@ -149,6 +149,7 @@ class VgaScanout : public mem::SideSchedule {
 
  private:
   void finish_frame();
+  void set_frames(std::uint64_t n);  // cfg_.frames and the two edges that follow from it
   std::string png_path(std::uint64_t f) const;
 
   ScanoutConfig cfg_;
@@ -156,6 +157,10 @@ class VgaScanout : public mem::SideSchedule {
   bool declared_ = false;
   std::uint64_t horizon_ = 0;       // last declared edge
   std::uint64_t next_slot_ = 0;     // word slot of the next outcome (f * 76800 + l * 160 + w)
+  unsigned slot_line_ = 0, slot_word_ = 0;  // its line l and word w
+  std::uint64_t slot_edge_ = 0;     // its read edge, timing_.slot_edge(next_slot_)
+  // With cfg_.frames != 0 (asked at every request): edge(frames, 0, 0), last_word_edge(frames - 1).
+  std::uint64_t end_edge_ = 0, last_read_edge_ = 0;
   std::uint64_t frame_underflows_ = 0;
   cv::Mat raw_, lost_;              // frame being scanned
   cv::Mat last_raw_, last_lost_;    // last completed frame
