@@ -29,8 +29,7 @@ mem::ps_t CameraModule::now_ps() const {
 // Per-frame loss accounting from the FIFO's outcomes (a refused write is a lost word).
 void CameraModule::collect_outcomes() {
   auto& res = schedule_.results;
-  while (!res.empty()) {
-    const auto& r = res.front();
+  for (const auto& r : res) {
     while (frame_seq_.size() > 1 && frame_seq_[1].first <= r.seq) frame_seq_.pop_front();
     if (r.accepted) {
       ++stats_.words_written;
@@ -42,8 +41,8 @@ void CameraModule::collect_outcomes() {
         last_lossy_frame_ = f;
       }
     }
-    res.pop_front();
   }
+  res.clear();  // all consumed: one clear, not a pop per word
 }
 
 const CameraStats& CameraModule::stats() {
