@@ -58,13 +58,16 @@ std::uint64_t VgaTiming::slot_edge(std::uint64_t n) const {
 
 std::uint64_t VgaTiming::next_word_edge(std::uint64_t e) const {
   if (e <= cfg_.start_edge) return cfg_.start_edge;
-  const PixelPos p = position(e);
-  if (p.line < kVActive) {
-    const unsigned x = (p.pixel + kPixelsPerWord - 1) / kPixelsPerWord * kPixelsPerWord;
-    if (x < kHActive) return edge(p.frame, p.line, x);
-    if (p.line + 1 < kVActive) return edge(p.frame, p.line + 1, 0);
+  // position(e), and the edges relative to e: edge(f, l, 0) = e - pixel, edge(f + 1, 0, 0) =
+  // e - r + kFrameClocks (asked once per read request: no range-checked edge() calls).
+  const std::uint64_t r = (e - cfg_.start_edge) % kFrameClocks;
+  const unsigned line = static_cast<unsigned>(r / kHTotal), pixel = static_cast<unsigned>(r % kHTotal);
+  if (line < kVActive) {
+    const unsigned x = (pixel + kPixelsPerWord - 1) / kPixelsPerWord * kPixelsPerWord;
+    if (x < kHActive) return e - pixel + x;
+    if (line + 1 < kVActive) return e - pixel + kHTotal;
   }
-  return edge(p.frame + 1, 0, 0);
+  return e - r + kFrameClocks;
 }
 
 Interval VgaTiming::frame(std::uint64_t f) const { return {time(f, 0, 0), time(f + 1, 0, 0)}; }
