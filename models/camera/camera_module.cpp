@@ -29,19 +29,25 @@ mem::ps_t CameraModule::now_ps() const {
 // Per-frame loss accounting from the FIFO's outcomes (a refused write is a lost word).
 void CameraModule::collect_outcomes() {
   auto& res = schedule_.results;
+  // The frame of word `seq`, dropping the frames before it (seqs only grow): looked up at lost
+  // words, and once for the last outcome so frame_seq_ ends up as trimmed as before.
+  auto frame_of = [&](uint64_t seq) {
+    while (frame_seq_.size() > 1 && frame_seq_[1].first <= seq) frame_seq_.pop_front();
+    return frame_seq_.empty() ? uint64_t(0) : frame_seq_.front().second;
+  };
   for (const auto& r : res) {
-    while (frame_seq_.size() > 1 && frame_seq_[1].first <= r.seq) frame_seq_.pop_front();
     if (r.accepted) {
       ++stats_.words_written;
-    } else {
-      ++stats_.words_lost;
-      const uint64_t f = frame_seq_.empty() ? 0 : frame_seq_.front().second;
-      if (f != last_lossy_frame_) {
-        ++stats_.frames_with_overflow;
-        last_lossy_frame_ = f;
-      }
+      continue;
+    }
+    ++stats_.words_lost;
+    const uint64_t f = frame_of(r.seq);
+    if (f != last_lossy_frame_) {
+      ++stats_.frames_with_overflow;
+      last_lossy_frame_ = f;
     }
   }
+  if (!res.empty()) frame_of(res.back().seq);
   res.clear();  // all consumed: one clear, not a pop per word
 }
 
