@@ -1,6 +1,7 @@
 #include "vga/vga_scanout.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
@@ -125,7 +126,10 @@ void VgaScanout::build_luts() {
     cv::applyColorMap(values, colours, cv::COLORMAP_JET);
   else
     cv::cvtColor(values, colours, cv::COLOR_GRAY2BGR);
-  for (int v = 0; v < 256; ++v) colour_lut_[v] = enabled_ ? colours.at<cv::Vec3b>(0, v) : cv::Vec3b(0, 0, 0);
+  for (int v = 0; v < 256; ++v) {
+    const cv::Vec3b c = enabled_ ? colours.at<cv::Vec3b>(0, v) : cv::Vec3b(0, 0, 0);
+    colour_lut_[v] = {c[0], c[1], c[2], 0};
+  }
 }
 
 void VgaScanout::attach_to(mem::AsyncFifo& fifo) {
@@ -288,12 +292,17 @@ cv::Mat VgaScanout::render(const cv::Mat& raw, const cv::Mat& lost) const {
   if (raw.type() != CV_8UC1 || lost.type() != CV_8UC1 || raw.size() != lost.size())
     throw std::invalid_argument("vga: render needs an 8-bit raw frame and a lost mask of the same size");
   cv::Mat out(raw.rows, raw.cols, CV_8UC3);
-  const cv::Vec3b magenta(kUnderflowB, kUnderflowG, kUnderflowR);
+  if (raw.cols == 0) return out;
+  static constexpr std::uint8_t kMagenta[4] = {kUnderflowB, kUnderflowG, kUnderflowR, 0};
+  const int last = raw.cols - 1;
   for (int y = 0; y < raw.rows; ++y) {
     const std::uint8_t* r = raw.ptr<std::uint8_t>(y);
     const std::uint8_t* m = lost.ptr<std::uint8_t>(y);
-    cv::Vec3b* o = out.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < raw.cols; ++x) o[x] = m[x] ? magenta : colour_lut_[r[x]];
+    std::uint8_t* o = out.ptr<std::uint8_t>(y);
+    // Four bytes a pixel (one load and store); the fourth is overwritten by the next pixel, so
+    // the row's last pixel takes three.
+    for (int x = 0; x < last; ++x) std::memcpy(o + 3 * x, m[x] ? kMagenta : colour_lut_[r[x]].data(), 4);
+    std::memcpy(o + 3 * last, m[last] ? kMagenta : colour_lut_[r[last]].data(), 3);
   }
   return out;
 }

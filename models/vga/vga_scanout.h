@@ -13,6 +13,7 @@
 //     4 pixels showing magenta and is counted with its position; nothing is dropped silently;
 //   - the monitor image of a frame is rendered from the raw bytes: disparity (d * 255 / (D - 1)),
 //     left or right gray as is, optionally through COLORMAP_JET; PNGs for the frames asked for.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -170,7 +171,7 @@ class VgaScanout : public mem::SideSchedule {
   std::function<FrameDisplay(std::uint64_t)> display_selector_;
   bool enabled_ = true;
   std::uint8_t value_lut_[256];
-  cv::Vec3b colour_lut_[256];
+  std::array<std::uint8_t, 4> colour_lut_[256];  // B, G, R of each display value, and a pad byte
   ScanoutStats stats_;
   std::function<void(std::uint64_t)> on_frame_;
 };
