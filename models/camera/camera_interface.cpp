@@ -22,10 +22,15 @@ void CameraInterface::convert_line(D5mSensor& sensor, const cv::Mat& source, int
   const int nw = words_per_line(gw);
   out.words.resize(size_t(nw));
   out.edges.resize(size_t(nw));
-  for (int k = 0; k < nw; ++k) {
+  uint32_t* words = out.words.data();
+  const int full = gw / 4;
+  const uint8_t* px = gray;
+  for (int k = 0; k < full; ++k, px += 4)
+    words[k] = uint32_t(px[0]) | uint32_t(px[1]) << 8 | uint32_t(px[2]) << 16 | uint32_t(px[3]) << 24;
+  if (full < nw) {
     uint32_t w = 0;
-    for (int b = 0; b < 4 && 4 * k + b < gw; ++b) w |= uint32_t(gray[4 * k + b]) << (8 * b);
-    out.words[size_t(k)] = w;
+    for (int b = 0; b < gw - 4 * full; ++b) w |= uint32_t(px[b]) << (8 * b);
+    words[full] = w;
   }
   const uint64_t row_edge = frame_start_edge + uint64_t(2 * p + 1) * g.row_pixclks;
   for (int k = 0; k < nw; ++k) out.edges[size_t(k)] = word_edge(row_edge, k, gw);
