@@ -167,8 +167,14 @@ Scene make_scene(const SceneParams& params) {
         nonocc[x] = 255;
         s.max_disparity = std::max(s.max_disparity, l.disparity);
       }
-      const Layer& lr = layers[size_t(right_k[size_t(x)])];
-      right[x] = lr.texture.at(y, x + lr.disparity);
+    }
+    // A right pixel shows surface point xs = x + d of its layer: where the left view shows the
+    // same layer there, the texel is already in the left row.
+    for (int x = 0; x < W; ++x) {
+      const int kr = right_k[size_t(x)];
+      const Layer& lr = layers[size_t(kr)];
+      const int xs = x + lr.disparity;
+      right[x] = xs < W && left_k[size_t(xs)] == kr ? left[xs] : lr.texture.at(y, xs);
     }
   }
   // Discontinuity band: within 4 px (Chebyshev) of a change of visible surface.
