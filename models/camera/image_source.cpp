@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -88,7 +89,16 @@ class VideoSource : public ImageSource {
  private:
   void open() {
     cap_.release();
-    if (!cap_.open(path_)) throw InputError(role_ + " '" + path_ + "' is neither a readable image nor a readable video");
+    // Files are read through FFmpeg, else OpenCV's own MJPEG reader. CAP_ANY would also try
+    // GStreamer and the image-sequence backend, which print pages of warnings for a file that is
+    // not a video before our one-line error; OpenCV's log is silenced while probing.
+    namespace log = cv::utils::logging;
+    const log::LogLevel before = log::setLogLevel(log::LOG_LEVEL_SILENT);
+    bool ok = false;
+    for (int api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG})
+      if ((ok = cap_.open(path_, api))) break;
+    log::setLogLevel(before);
+    if (!ok) throw InputError(role_ + " '" + path_ + "' is neither a readable image nor a readable video");
   }
   std::string path_, role_;
   cv::VideoCapture cap_;

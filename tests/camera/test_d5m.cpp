@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "camera/camera_interface.h"
 #include "camera/d5m_sensor.h"
@@ -241,6 +243,43 @@ TEST(ImageSource, KindsAndErrors) {
   EXPECT_EQ(seq->loops(), 1u);
   auto d = open_image_source(dir, "left");
   EXPECT_EQ(cv::norm(d->frame(1), random_image(8, 6, 1), cv::NORM_INF), 0);
+  std::filesystem::remove_all(dir);
+}
+
+// A video file goes through cv::VideoCapture: frame n is the n-th decoded frame, the video loops
+// at its end, and a file that is neither image nor video is an InputError. The video is written
+// with OpenCV's own MJPEG encoder (always built in), so the test needs no codec library; frames
+// are compared with an independent decode of the same file (MJPEG is lossy).
+TEST(ImageSource, VideoFileFramesAndLoop) {
+  const std::string dir = ::testing::TempDir() + "/stereovp_video";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/clip.avi";
+  {
+    cv::VideoWriter w(path, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, cv::Size(32, 24));
+    ASSERT_TRUE(w.isOpened());
+    for (int i = 0; i < 3; ++i) {
+      cv::Mat f(24, 32, CV_8UC3, cv::Scalar(40 + 80 * i, 200 - 60 * i, 100));  // distinct flat frames
+      w.write(f);
+    }
+  }
+  std::vector<cv::Mat> decoded;
+  {
+    cv::VideoCapture cap(path);
+    ASSERT_TRUE(cap.isOpened());
+    for (cv::Mat m; cap.read(m) && !m.empty();) decoded.push_back(m.clone());
+  }
+  ASSERT_EQ(decoded.size(), 3u);
+  auto v = open_image_source(path, "left");
+  EXPECT_EQ(v->size(), cv::Size(32, 24));
+  EXPECT_NE(v->describe().find("video"), std::string::npos);
+  for (uint64_t n = 0; n < 3; ++n) EXPECT_EQ(cv::norm(v->frame(n), decoded[n], cv::NORM_INF), 0) << "frame " << n;
+  EXPECT_LT(cv::norm(decoded[2], cv::Mat(24, 32, CV_8UC3, cv::Scalar(200, 80, 100)), cv::NORM_INF), 12);
+  EXPECT_EQ(v->loops(), 0u);
+  EXPECT_EQ(cv::norm(v->frame(4), decoded[1], cv::NORM_INF), 0);  // frame 4 = frame 1 of the second pass
+  EXPECT_EQ(v->loops(), 1u);
+  const std::string junk = dir + "/not_media.avi";
+  { std::FILE* f = std::fopen(junk.c_str(), "w"); std::fputs("not a video", f); std::fclose(f); }
+  EXPECT_THROW(open_image_source(junk, "left"), InputError);
   std::filesystem::remove_all(dir);
 }
 

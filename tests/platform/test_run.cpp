@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "golden/camera_gray.h"
 #include "golden/matcher.h"
@@ -170,6 +171,41 @@ TEST(Run, VerticalOffsetShiftsTheRightImageAndPhaseDoesNotMatter) {
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat d2 = cv::imread((out / "b" / "disparity_0000.png").string(), cv::IMREAD_UNCHANGED);
   EXPECT_EQ(cv::countNonZero(d2 != golden_disparity(dir / "left.png", dir / "right.png", 3)), 0);
+  fs::remove_all(out);
+}
+
+// A video file per camera (cv::VideoCapture): every frame of the clip is the built-in scene, so
+// each PU frame must equal the golden matcher on the decoded frame (MJPEG is lossy: the reference
+// is decoded the way the camera's source decodes, FFmpeg first, else OpenCV's own reader).
+TEST(Run, VideoInputEqualsGoldenOnTheDecodedFrames) {
+  const fs::path out = scratch("video");
+  ASSERT_EQ(run_command(bin() + " scene --out " + (out / "scene").string(), out).status, 0);
+  for (const char* side : {"left", "right"}) {
+    const cv::Mat img = cv::imread((out / "scene" / (std::string(side) + ".png")).string());
+    const std::string clip = (out / (std::string(side) + ".avi")).string();
+    cv::VideoWriter w(clip, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, img.size());
+    ASSERT_TRUE(w.isOpened());
+    for (int i = 0; i < 2; ++i) w.write(img);
+    w.release();
+    cv::VideoCapture cap;
+    ASSERT_TRUE(cap.open(clip, cv::CAP_FFMPEG) || cap.open(clip, cv::CAP_OPENCV_MJPEG));
+    cv::Mat f;
+    ASSERT_TRUE(cap.read(f));
+    cv::imwrite((out / (std::string(side) + "_decoded.png")).string(), f);
+  }
+  const auto r = run_command(bin() + " run --quiet --frames 3 --left " + (out / "left.avi").string() + " --right " +
+                                 (out / "right.avi").string() + " --out " + (out / "run").string(),
+                             out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = load_json(out / "run" / "stats.json");
+  EXPECT_NE(s["cameras"]["left"]["source"].get<std::string>().find("left.avi"), std::string::npos);
+  const cv::Mat g = golden_disparity(out / "left_decoded.png", out / "right_decoded.png", 5);
+  for (int n = 0; n < 3; ++n) {
+    const fs::path png = out / "run" / ("disparity_000" + std::to_string(n) + ".png");
+    const cv::Mat d = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
+    ASSERT_FALSE(d.empty()) << n;
+    EXPECT_EQ(cv::countNonZero(d != g), 0) << "frame " << n;
+  }
   fs::remove_all(out);
 }
 
