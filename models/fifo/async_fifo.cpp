@@ -98,7 +98,11 @@ void AsyncFifo::accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::u
     if (log_[kWrite].t.size() == kGcThreshold + 1) update_gc_due();
     last_edge_[kWrite] = static_cast<std::int64_t>(k);
     ++stats_.writes;
-    stats_.high_water = std::max(stats_.high_water, level_after(kWrite, static_cast<std::int64_t>(k)));
+    // The level is W - R(< t(k-1)) <= W - synced_seen for an attached writer (a lower bound of R
+    // at an edge <= k-1): the level, and its search, only when it can raise the high water.
+    const Ext& x = ext_[kWrite];
+    if (!x.sched || x.synced_edge > static_cast<std::int64_t>(k) - 1 || w_total() - x.synced_seen > stats_.high_water)
+      stats_.high_water = std::max(stats_.high_water, level_after(kWrite, static_cast<std::int64_t>(k)));
   } else {
     if (out) *out = mem_[r_total() % cfg_.depth];
     log_[kRead].t.push_back(t);
@@ -123,6 +127,27 @@ void AsyncFifo::update_gc_due() {
   gc_due_ps_ = kNever;
   for (const auto& l : log_)
     if (l.t.size() > kGcThreshold) gc_due_ps_ = std::min(gc_due_ps_, l.t.front() + kHistoryPs);
+}
+
+bool AsyncFifo::attached_blocked(Side s, std::int64_t k) {
+  if (k < 2) return flag_after(s, k);
+  Ext& x = ext_[s];
+  // The request is at edge k + 1 > every own access: the own count is the total. The other side
+  // is direct (only one is attached): nothing to advance. The flag is clear against a lower bound
+  // of the other side's count -- the usual case, as the processing unit only asks when it is --
+  // then clear against the exact one; only otherwise is the log searched.
+  const std::uint64_t own = log_[s].total();
+  const std::int64_t ks = k - 2;
+  const auto blocked_by = [&](std::uint64_t other) {
+    return s == kWrite ? own - other == cfg_.depth : own == other;
+  };
+  const auto clear_by = [&](std::uint64_t other) {
+    return s == kWrite ? own - other < cfg_.depth : own < other;
+  };
+  if (x.synced_edge <= ks && clear_by(x.synced_seen)) return false;
+  x.synced_seen = log_[1 - s].count_lt(edge(s, static_cast<std::uint64_t>(ks)));
+  x.synced_edge = ks;
+  return blocked_by(x.synced_seen);
 }
 
 bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
@@ -151,7 +176,7 @@ bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
   }
   const ps_t te = x.next_ps;
   if (te >= t_limit) return false;
-  const bool blocked = flag_after(s, static_cast<std::int64_t>(x.next) - 1);
+  const bool blocked = attached_blocked(s, static_cast<std::int64_t>(x.next) - 1);
   if (!blocked) {
     std::uint32_t word = 0;
     const std::uint32_t in = s == kWrite ? x.sched->data(x.seq) : 0;

@@ -147,6 +147,10 @@ class AsyncFifo {
     std::uint64_t min_edge = 0;  // next request at or after this edge
     std::uint64_t seq = 0;
     bool ended = false;
+    // The other side's synchronized count as last looked up for this side's flag: accesses before
+    // t(synced_edge). Counts only grow, so it is a lower bound for any later edge (attached_blocked).
+    std::uint64_t synced_seen = 0;
+    std::int64_t synced_edge = 0;
   };
 
   bool flag_after(Side s, std::int64_t k);
@@ -156,6 +160,7 @@ class AsyncFifo {
   // evaluating an attached other side that far first.
   std::uint64_t synced_count(Side s, std::int64_t k, int lag);
   bool step_attached(Side s, ps_t t_limit);  // one request; false if none before t_limit
+  bool attached_blocked(Side s, std::int64_t k);  // flag_after(s, k) for the next request of attached s
   // Evaluates attached side a for its edges at times < t. Most queries find its pending request
   // already known and not before t (step_attached would return false): no call for those.
   void advance_side(Side a, ps_t t) {
