@@ -162,11 +162,13 @@ bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
     }
     if (e == kNotYetKnown) {
       const std::uint64_t h = x.sched->horizon();
-      if (h == kNever || edge(s, h + 1) < t_limit)  // EdgeCalc: the same time without divisions
+      const ps_t declared = h == kNever ? 0 : edge(s, h + 1);  // EdgeCalc: the same time without divisions
+      if (h == kNever || declared < t_limit)
         throw std::logic_error("fifo " + cfg_.name +
                                ": producer/consumer schedule not declared ahead of the controller (declared through " +
                                (h == kNever ? std::string("the end") : std::to_string(c.edge(h))) + " ps, asked up to " +
                                std::to_string(t_limit) + " ps)");
+      x.quiet_ps = declared;  // no request at an edge <= h: nothing to evaluate before that edge's time
       return false;
     }
     if (e < x.min_edge) throw std::logic_error("fifo " + cfg_.name + ": schedule went backwards");

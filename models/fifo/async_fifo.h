@@ -151,6 +151,9 @@ class AsyncFifo {
     // t(synced_edge). Counts only grow, so it is a lower bound for any later edge (attached_blocked).
     std::uint64_t synced_seen = 0;
     std::int64_t synced_edge = 0;
+    // No request before this time: the schedule had none pending and had declared every edge
+    // before it (horizon() + 1). Until a query passes it there is nothing to ask the schedule.
+    ps_t quiet_ps = 0;
   };
 
   bool flag_after(Side s, std::int64_t k);
@@ -165,7 +168,7 @@ class AsyncFifo {
   // already known and not before t (step_attached would return false): no call for those.
   void advance_side(Side a, ps_t t) {
     const Ext& x = ext_[a];
-    if (x.have_next && x.next_ps >= t) return;
+    if (x.have_next ? x.next_ps >= t : t <= x.quiet_ps) return;
     while (step_attached(a, t)) {
     }
   }
