@@ -234,12 +234,15 @@ Controller::Step Controller::step(std::uint64_t limit) {
     } else {
       // Nothing here: the controller walks the ports one cycle each. Jump to the first visit of a
       // port at or after the cycle its condition becomes true (monotone while nobody is served).
+      // Ports are asked in the order of their first visit (c+1 .. c+N): the visits of different
+      // ports never coincide, so the first visit past the best found ends the search.
       std::uint64_t best = kNever;
       std::size_t best_pos = pos_;
-      for (std::size_t j = 0; j < N; ++j) {
+      for (std::size_t k = 1; k <= N; ++k) {
+        const std::size_t j = (pos_ + k) % N;
         const int q = cfg_.visit_order[j];
-        const std::uint64_t first_visit = c + (j + N - pos_) % N + (j == pos_ ? N : 0);
-        if (first_visit >= limit || first_visit >= best) continue;
+        const std::uint64_t first_visit = c + k;
+        if (first_visit >= limit || first_visit >= best) break;
         const std::uint64_t w = earliest_work(q, first_visit, std::min(best, limit));
         if (w == kNever) continue;
         const std::uint64_t v = first_visit + ((w - first_visit) + N - 1) / N * N;
