@@ -15,12 +15,15 @@ MemCtrl::MemCtrl(sc_core::sc_module_name name, const CtrlConfig& cfg, const std:
 
 void MemCtrl::thread() {
   const Clock& clk = engine_.config().clk;
+  // SystemC time moves only while this thread waits: read it again after each wait().
+  auto time_now = [] { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); };  // SC_PS resolution
+  ps_t now = time_now();
   for (;;) {
-    const ps_t now = static_cast<ps_t>(sc_core::sc_time_stamp().value());  // SC_PS resolution
     const ps_t t0 = clk_edges_.edge(engine_.cycle());
     if (t0 > now + quantum_) {
       wait(sc_core::sc_time(static_cast<double>(t0 - now), sc_core::SC_PS));
       ++waits_;
+      now = time_now();
     }
     if (engine_.cycle() >= end_cycle_) return;
     const std::uint64_t limit = step_limit_ ? std::min(end_cycle_, step_limit_()) : end_cycle_;
@@ -29,6 +32,7 @@ void MemCtrl::thread() {
       // (it declares as time passes) instead of deciding beyond what is known.
       wait(sc_core::sc_time(static_cast<double>(std::max<ps_t>(clk.edge(1) - clk.edge(0), 1000000)), sc_core::SC_PS));
       ++waits_;
+      now = time_now();
       continue;
     }
     engine_.step(limit);
