@@ -17,6 +17,8 @@ namespace stereovp::vga {
 namespace {
 
 constexpr unsigned kW = VgaTiming::kHActive, kH = VgaTiming::kVActive;
+// outcome() stores a word's 4 pixels with one memcpy: byte b of the word must land at pixel x + b.
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "vga: outcome() assumes a little-endian host");
 
 // Checks a printf pattern with exactly one integer conversion (%d, %05d, %u, %i; "%%" is a literal)
 // and rewrites that conversion for an unsigned long long argument.
@@ -117,6 +119,8 @@ void VgaScanout::set_display(DisplayMode mode, bool false_colour, bool enable) {
 
 void VgaScanout::build_luts() {
   for (unsigned v = 0; v < 256; ++v)
+    out_of_range_lut_[v] = cfg_.mode == DisplayMode::kDisparity && v >= cfg_.num_disparities;
+  for (unsigned v = 0; v < 256; ++v)
     value_lut_[v] = cfg_.mode == DisplayMode::kDisparity
                         ? cv::saturate_cast<std::uint8_t>(double(v) * 255.0 / double(cfg_.num_disparities - 1))
                         : static_cast<std::uint8_t>(v);
@@ -214,23 +218,20 @@ void VgaScanout::outcome(std::uint64_t /*seq*/, std::uint64_t edge, bool accepte
     }
     lost_.setTo(0);
     frame_underflows_ = 0;
+    raw_word_ = raw_.data;  // continuous 480x640: the words of a frame are consecutive 4-byte groups
   }
-  std::uint8_t* p = raw_.ptr<std::uint8_t>(l) + x;
-  std::uint8_t* m = lost_.ptr<std::uint8_t>(l) + x;
+  std::uint8_t* p = raw_word_;
+  raw_word_ += VgaTiming::kPixelsPerWord;
   ++stats_.words_requested;
   if (accepted) {
     ++stats_.words_read;
-    const bool disparity = cfg_.mode == DisplayMode::kDisparity;
-    const unsigned d = cfg_.num_disparities;
-    unsigned out_of_range = 0;
-    for (unsigned b = 0; b < VgaTiming::kPixelsPerWord; ++b) {
-      const auto v = static_cast<std::uint8_t>(word >> (8 * b));  // pixel x + b at byte b: little-endian
-      p[b] = v;
-      out_of_range += disparity && v >= d;
-    }
-    stats_.disparity_out_of_range += out_of_range;
+    // Pixel x + b at byte b (little-endian word, little-endian host): one 4-byte store.
+    std::memcpy(p, &word, VgaTiming::kPixelsPerWord);
+    stats_.disparity_out_of_range += out_of_range_lut_[p[0]] + out_of_range_lut_[p[1]] +
+                                     out_of_range_lut_[p[2]] + out_of_range_lut_[p[3]];
   } else {
     std::fill(p, p + VgaTiming::kPixelsPerWord, 0);
+    std::uint8_t* m = lost_.data + (p - raw_.data);
     std::fill(m, m + VgaTiming::kPixelsPerWord, 255);
     const UnderflowPos u{next_slot_ / VgaTiming::kWordsPerFrame, l, x, edge, timing_.clock().edge(edge)};
     if (stats_.underflows++ == 0) stats_.first_underflow = u;

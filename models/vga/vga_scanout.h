@@ -164,6 +164,7 @@ class VgaScanout : public mem::SideSchedule {
   std::uint64_t end_edge_ = 0, last_read_edge_ = 0;
   std::uint64_t frame_underflows_ = 0;
   cv::Mat raw_, lost_;              // frame being scanned
+  std::uint8_t* raw_word_ = nullptr;  // raw_ bytes of the next outcome's word (set at each frame start)
   cv::Mat last_raw_, last_lost_;    // last completed frame
   std::optional<std::uint64_t> last_index_;
   std::map<std::uint64_t, cv::Mat> captures_;
@@ -171,6 +172,7 @@ class VgaScanout : public mem::SideSchedule {
   std::function<FrameDisplay(std::uint64_t)> display_selector_;
   bool enabled_ = true;
   std::uint8_t value_lut_[256];
+  std::uint8_t out_of_range_lut_[256];  // 1 where a raw byte counts as disparity >= D in this mode
   std::array<std::uint8_t, 4> colour_lut_[256];  // B, G, R of each display value, and a pad byte
   ScanoutStats stats_;
   std::function<void(std::uint64_t)> on_frame_;
