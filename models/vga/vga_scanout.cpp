@@ -204,22 +204,43 @@ std::uint64_t VgaScanout::horizon() const {
   return horizon_;
 }
 
+void VgaScanout::throw_unexpected_edge(std::uint64_t edge) const {
+  throw std::logic_error("vga: read outcome at edge " + std::to_string(edge) + ", expected the request at edge " +
+                         std::to_string(timing_.slot_edge(next_slot_)) + " (word slot " + std::to_string(next_slot_) +
+                         ")");
+}
+
+void VgaScanout::start_frame() {
+  if (raw_.empty()) {
+    raw_.create(kH, kW, CV_8UC1);
+    lost_.create(kH, kW, CV_8UC1);
+  }
+  lost_.setTo(0);
+  frame_underflows_ = 0;
+  raw_word_ = raw_.data;  // continuous 480x640: the words of a frame are consecutive 4-byte groups
+}
+
+void VgaScanout::record_underflow(std::uint8_t* p, std::uint64_t edge) {
+  const unsigned l = slot_line_, x = slot_word_ * VgaTiming::kPixelsPerWord;
+  std::fill(p, p + VgaTiming::kPixelsPerWord, 0);
+  std::uint8_t* m = lost_.data + (p - raw_.data);
+  std::fill(m, m + VgaTiming::kPixelsPerWord, 255);
+  const UnderflowPos u{next_slot_ / VgaTiming::kWordsPerFrame, l, x, edge, timing_.clock().edge(edge)};
+  if (stats_.underflows++ == 0) stats_.first_underflow = u;
+  stats_.last_underflow = u;
+  if (stats_.underflow_positions.size() < cfg_.max_underflow_positions)
+    stats_.underflow_positions.push_back(u);
+  else
+    ++stats_.underflow_positions_dropped;
+  ++frame_underflows_;
+}
+
 void VgaScanout::outcome(std::uint64_t /*seq*/, std::uint64_t edge, bool accepted, std::uint32_t word) {
   // The slot's frame, line and word advance with it (slot_edge() and the divisions only on error).
-  if (edge != slot_edge_)
-    throw std::logic_error("vga: read outcome at edge " + std::to_string(edge) + ", expected the request at edge " +
-                           std::to_string(timing_.slot_edge(next_slot_)) + " (word slot " + std::to_string(next_slot_) +
-                           ")");
-  const unsigned l = slot_line_, x = slot_word_ * VgaTiming::kPixelsPerWord;
-  if (l == 0 && x == 0) {
-    if (raw_.empty()) {
-      raw_.create(kH, kW, CV_8UC1);
-      lost_.create(kH, kW, CV_8UC1);
-    }
-    lost_.setTo(0);
-    frame_underflows_ = 0;
-    raw_word_ = raw_.data;  // continuous 480x640: the words of a frame are consecutive 4-byte groups
-  }
+  // The rare paths (wrong edge, frame start, underflow) are out of line: the common one, a word
+  // delivered in active video, then needs no stack frame.
+  if (edge != slot_edge_) throw_unexpected_edge(edge);
+  if (slot_line_ == 0 && slot_word_ == 0) start_frame();
   std::uint8_t* p = raw_word_;
   raw_word_ += VgaTiming::kPixelsPerWord;
   ++stats_.words_requested;
@@ -230,17 +251,7 @@ void VgaScanout::outcome(std::uint64_t /*seq*/, std::uint64_t edge, bool accepte
     stats_.disparity_out_of_range += out_of_range_lut_[p[0]] + out_of_range_lut_[p[1]] +
                                      out_of_range_lut_[p[2]] + out_of_range_lut_[p[3]];
   } else {
-    std::fill(p, p + VgaTiming::kPixelsPerWord, 0);
-    std::uint8_t* m = lost_.data + (p - raw_.data);
-    std::fill(m, m + VgaTiming::kPixelsPerWord, 255);
-    const UnderflowPos u{next_slot_ / VgaTiming::kWordsPerFrame, l, x, edge, timing_.clock().edge(edge)};
-    if (stats_.underflows++ == 0) stats_.first_underflow = u;
-    stats_.last_underflow = u;
-    if (stats_.underflow_positions.size() < cfg_.max_underflow_positions)
-      stats_.underflow_positions.push_back(u);
-    else
-      ++stats_.underflow_positions_dropped;
-    ++frame_underflows_;
+    record_underflow(p, edge);
   }
   ++next_slot_;
   slot_edge_ += VgaTiming::kPixelsPerWord;

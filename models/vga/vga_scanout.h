@@ -150,6 +150,10 @@ class VgaScanout : public mem::SideSchedule {
 
  private:
   void finish_frame();
+  // The rare branches of outcome(), kept out of line.
+  [[noreturn, gnu::noinline, gnu::cold]] void throw_unexpected_edge(std::uint64_t edge) const;
+  [[gnu::noinline]] void start_frame();                                      // reset raw_/lost_ for word 0
+  [[gnu::noinline]] void record_underflow(std::uint8_t* p, std::uint64_t edge);  // p: the word's raw bytes
   void set_frames(std::uint64_t n);  // cfg_.frames and the two edges that follow from it
   std::string png_path(std::uint64_t f) const;
 
