@@ -10,17 +10,19 @@
 # runs on a loaded or virtual machine swing, so repeat (REPEAT=n keeps the best of n).
 # Usage: scripts/bench_platform.sh [N]   (default 3; needs build/ from scripts/setup.sh)
 set -euo pipefail
+# BIN (default build/bin/stereovp of this checkout) is resolved before changing directory.
+BIN=$(realpath "${BIN:-$(dirname "$0")/../build/bin/stereovp}")
 cd "$(dirname "$0")/.."
 N=${1:-3}
 REPEAT=${REPEAT:-1}
-BIN=${BIN:-build/bin/stereovp}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 $BIN scene --out "$T/scene" >/dev/null
 
 best() { sort -g | head -1; }
-wall_of() {  # frames arch core -> wall_s of the run (its RSS in $T/rss)
-  /usr/bin/time -f '%M' -o "$T/rss" $BIN run --quiet --frames "$1" --arch "$2" --core "$3" --out "$T/run" >/dev/null || true
+wall_of() {  # frames arch core -> wall_s of the run (its RSS in $T/rss); a failed run stops the bench
+  rm -f "$T/run/stats.json"
+  /usr/bin/time -f '%M' -o "$T/rss" "$BIN" run --quiet --frames "$1" --arch "$2" --core "$3" --out "$T/run" >/dev/null || true
   python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["wall_s"])' "$T/run/stats.json"
 }
 
@@ -39,6 +41,8 @@ import sys
 one, many, n, bare, rss = float(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
 arch, core = sys.argv[6], sys.argv[7]
 per = (many - one) / n
+if per <= 0:
+    sys.exit(f"bench: {n + 1} frames ran no slower than 1 ({many:.3f} s vs {one:.3f} s): too noisy, run again with REPEAT")
 print(f"{arch:<5} {core:<6} {per:14.3f} {many / (n + 1):14.3f} {1 / per:13.2f} {bare:11.3f} {rss:8.0f}"
       + (f"   board/bare = {per / bare:.2f}" if core == "rtl" else ""))
 PY

@@ -5,7 +5,7 @@
 # Also compares `stereovp scene` outputs.
 # Usage: scripts/check_identical.sh REF_BIN NEW_BIN [--quick]
 #   REF_BIN  a stereovp built from the commit before the change (e.g. a copy of build/bin/stereovp)
-#   --quick  only the first five configurations (a minute instead of several)
+#   --quick  only the first five configurations
 set -uo pipefail
 if [ $# -lt 2 ]; then
   echo "usage: $0 REF_BIN NEW_BIN [--quick]" >&2
@@ -15,22 +15,26 @@ REF=$1 NEW=$2 QUICK=${3:-}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 
-# name|arguments of `stereovp run` (all on the built-in scene unless they say otherwise)
+# name|expected exit status|arguments of `stereovp run` (the built-in scene unless they say
+# otherwise). A case whose runs do not end with the expected status fails even if both binaries
+# agree: a mistyped option must not pass as "same".
 CASES=(
-  "default|"
-  "arch1_model|--arch 1 --core model --frames 2"
-  "arch5_rtl|--arch 5 --core rtl --frames 2"
-  "arch1_rtl|--arch 1 --core rtl --frames 2"
-  "fw_boot|--firmware boot_capture"
-  "request|--frames 2 --set memory.policy=request"
-  "fixed_priority|--frames 2 --set memory.policy=fixed-priority"
-  "single_layout|--frames 3 --set memory.layout=single"
-  "small|--frames 3 --set input.scene_width=320 --set input.scene_height=240"
-  "noise_offset|--frames 2 --set camera.read_noise_sigma=3.0 --set camera.left.vertical_offset=2"
-  "binning1|--frames 2 --set camera.binning=1 --set input.scene_width=320 --set input.scene_height=240"
-  "fw_double|--firmware double_buffer"
-  "fw_spare|--firmware spare_port_traffic"
-  "arch3_model|--arch 3 --frames 2 --threshold 0"
+  "default|0|"
+  "arch1_model|0|--arch 1 --core model --frames 2"
+  "arch5_rtl|0|--arch 5 --core rtl --frames 2"
+  "arch1_rtl|0|--arch 1 --core rtl --frames 2"
+  "fw_boot|0|--firmware boot_capture"
+  "request|0|--frames 2 --set memory.policy=request"
+  "fixed_priority|0|--frames 2 --set memory.policy=fixed-priority"
+  "single_layout|4|--frames 3 --set memory.layout=single"
+  "small|0|--frames 3 --set input.scene_width=320 --set input.scene_height=240"
+  "noise_offset|0|--frames 2 --set camera.read_noise_sigma=3.0 --set camera.left.vertical_offset=2"
+  "binning1|0|--frames 2 --set camera.binning=1 --set input.scene_width=320 --set input.scene_height=240"
+  "fw_double|0|--firmware double_buffer"
+  "fw_spare|4|--firmware spare_port_traffic"
+  "arch3_model|0|--arch 3 --frames 2 --threshold 0"
+  "odd_width_bin4|0|--arch 2 --frames 2 --set camera.binning=4 --set input.scene_width=322 --set input.scene_height=120"
+  "arch4_rtl_request|0|--arch 4 --core rtl --frames 1 --set memory.policy=request --set input.scene_width=158 --set input.scene_height=100"
 )
 [ "$QUICK" = "--quick" ] && CASES=("${CASES[@]:0:5}")
 
@@ -61,7 +65,9 @@ PY
 
 for c in "${CASES[@]}"; do
   name=${c%%|*}
-  args=${c#*|}
+  rest=${c#*|}
+  want=${rest%%|*}
+  args=${rest#*|}
   # shellcheck disable=SC2086
   run_one "$REF" "$T/ref/$name" $args
   # shellcheck disable=SC2086
@@ -70,9 +76,12 @@ for c in "${CASES[@]}"; do
   for f in rc stderr stdout stats files; do
     cmp -s "$T/ref/$name/$f" "$T/new/$name/$f" || diffs="$diffs $f"
   done
+  got=$(cat "$T/ref/$name/rc")
+  [ "$got" = "$want" ] || diffs="$diffs exit-status($got, expected $want)"
   if [ -n "$diffs" ]; then
     echo "DIFFER  $name ($args):$diffs"
-    for f in $diffs; do diff "$T/ref/$name/$f" "$T/new/$name/$f" | head -8; done
+    for f in $diffs; do [ -f "$T/ref/$name/$f" ] && diff "$T/ref/$name/$f" "$T/new/$name/$f" | head -8; done
+    head -3 "$T/ref/$name/stderr"
     fail=1
   else
     echo "same    $name (exit $(cat "$T/ref/$name/rc"))"
@@ -82,9 +91,13 @@ done
 # The scene generator on several seeds, sizes and ranges.
 for s in "1 640 480 64" "7 320 240 32" "3 101 77 16"; do
   read -r seed w h d <<<"$s"
-  "$REF" scene --out "$T/sr" --seed "$seed" --width "$w" --height "$h" --range "$d" >/dev/null
-  "$NEW" scene --out "$T/sn" --seed "$seed" --width "$w" --height "$h" --range "$d" >/dev/null
-  if diff -r "$T/sr" "$T/sn" >/dev/null; then echo "same    scene $s"; else echo "DIFFER  scene $s"; fail=1; fi
+  mkdir -p "$T/sr" "$T/sn"
+  "$REF" scene --out "$T/sr/out" --seed "$seed" --width "$w" --height "$h" --range "$d" >"$T/sr/stdout" 2>&1
+  echo $? >"$T/sr/rc"
+  "$NEW" scene --out "$T/sn/out" --seed "$seed" --width "$w" --height "$h" --range "$d" >"$T/sn/stdout" 2>&1
+  echo $? >"$T/sn/rc"
+  sed -i "s|$T/s[rn]/out|OUT|g" "$T/sr/stdout" "$T/sn/stdout"  # the output path is printed
+  if [ "$(cat "$T/sr/rc")" = 0 ] && diff -r "$T/sr" "$T/sn" >/dev/null; then echo "same    scene $s"; else echo "DIFFER  scene $s"; fail=1; fi
   rm -rf "$T/sr" "$T/sn"
 done
 

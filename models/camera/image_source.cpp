@@ -93,11 +93,19 @@ class VideoSource : public ImageSource {
     // GStreamer and the image-sequence backend, which print pages of warnings for a file that is
     // not a video before our one-line error; OpenCV's log is silenced while probing.
     namespace log = cv::utils::logging;
-    const log::LogLevel before = log::setLogLevel(log::LOG_LEVEL_SILENT);
+    struct Quiet {  // restores the log level however the probing ends
+      log::LogLevel before = log::setLogLevel(log::LOG_LEVEL_SILENT);
+      ~Quiet() { log::setLogLevel(before); }
+    } quiet;
     bool ok = false;
-    for (int api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG})
-      if ((ok = cap_.open(path_, api))) break;
-    log::setLogLevel(before);
+    for (int api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
+      try {
+        ok = cap_.open(path_, api);
+      } catch (const cv::Exception&) {
+        ok = false;  // a backend that throws on this file is one that cannot read it
+      }
+      if (ok) break;
+    }
     if (!ok) throw InputError(role_ + " '" + path_ + "' is neither a readable image nor a readable video");
   }
   std::string path_, role_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 #include "errors.h"
@@ -25,6 +26,7 @@ PixelStreamMatcher::PixelStreamMatcher(int width, int height, const MatchParams&
     const std::string isa = SadMatcher::kernel_name();
     for (const StreamKernel* k : {&generic::kStreamKernel, &avx2::kStreamKernel, &avx512::kStreamKernel})
       if (isa == k->name) kernel_ = k;
+    if (!kernel_) throw std::logic_error("PixelStreamMatcher: no stream kernel for instruction set '" + isa + "'");
     stride_ = (params.range + kernel_->lanes - 1) / kernel_->lanes * kernel_->lanes;
     col16_sad_.assign(size_t(width) * size_t(stride_), 0);
     col16_sim_.assign(size_t(width) * size_t(stride_), 0);

@@ -264,8 +264,8 @@ TEST(ImageSource, VideoFileFramesAndLoop) {
   }
   std::vector<cv::Mat> decoded;
   {
-    cv::VideoCapture cap(path);
-    ASSERT_TRUE(cap.isOpened());
+    cv::VideoCapture cap;  // the backends the camera's source tries, in its order
+    ASSERT_TRUE(cap.open(path, cv::CAP_FFMPEG) || cap.open(path, cv::CAP_OPENCV_MJPEG));
     for (cv::Mat m; cap.read(m) && !m.empty();) decoded.push_back(m.clone());
   }
   ASSERT_EQ(decoded.size(), 3u);
