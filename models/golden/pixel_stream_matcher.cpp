@@ -19,7 +19,6 @@ PixelStreamMatcher::PixelStreamMatcher(int width, int height, const MatchParams&
                      std::to_string(params.window) + "x" + std::to_string(params.window) + " window");
   const size_t n = size_t(width) * size_t(height);
   left_.assign(n, 0);
-  right_.assign(n, 0);
   out_.assign(n, 0);
   if (params.window <= kMaxStreamWindow16) {
     // The instruction set SadMatcher chose (or a test forced with select_kernel()).
@@ -34,6 +33,7 @@ PixelStreamMatcher::PixelStreamMatcher(int width, int height, const MatchParams&
     right_mirror_.assign(n + size_t(stride_), 0);
     return;
   }
+  right_.assign(n, 0);  // the scalar path's first window reads the rows in their own order
   right_mirror_.assign(n, 0);
   col_sad_.assign(size_t(width) * size_t(params.range), 0);
   col_sim_.assign(size_t(width) * size_t(params.range), 0);
@@ -141,15 +141,6 @@ void PixelStreamMatcher::select(int c, int row) {
     m[d] = mm;
   }
   const uint64_t sim_max = uint64_t(w) * uint64_t(w);
-  if (w <= 15 && n > 0) {
-    // The same key in 31 bits (SAD <= 225 * 255 < 2^16, w*w - SIM <= 225 < 2^8, d < 2^7): the
-    // same fields in the same order, so the same minimum, and a signed 32-bit min vectorizes.
-    int32_t best32 = INT32_MAX;
-    for (int d = 0; d < n; ++d)
-      best32 = std::min(best32, int32_t((s[d] << 15) | ((uint32_t(sim_max) - m[d]) << 7) | uint32_t(d)));
-    out_[size_t(y) * size_t(width_) + size_t(x)] = uint8_t(best32 & 0x7F);
-    return;
-  }
   uint64_t best = ~uint64_t(0);
   for (int d = 0; d < n; ++d) best = std::min(best, (uint64_t(s[d]) << 24) | ((sim_max - m[d]) << 8) | uint64_t(d));
   out_[size_t(y) * size_t(width_) + size_t(x)] = uint8_t(best & 0xFF);
@@ -159,13 +150,15 @@ void PixelStreamMatcher::push(uint8_t left, uint8_t right) {
   if (y_ >= height_) return;  // past the frame: ignored until reset()
   const size_t i = size_t(y_) * size_t(width_) + size_t(x_);
   left_[i] = left;
-  right_[i] = right;
   right_mirror_[size_t(y_) * size_t(width_) + size_t(width_ - 1 - x_)] = right;
   if (kernel_) {
     if (y_ >= p_.window - 1) column_select16();
-  } else if (y_ >= p_.window - 1) {
-    column(x_, y_);
-    if (x_ >= p_.window - 1) select(x_, y_);
+  } else {
+    right_[i] = right;
+    if (y_ >= p_.window - 1) {
+      column(x_, y_);
+      if (x_ >= p_.window - 1) select(x_, y_);
+    }
   }
   ++pushed_;
   if (++x_ == width_) {

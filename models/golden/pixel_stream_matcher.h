@@ -41,8 +41,8 @@ class PixelStreamMatcher {
   int r_;
   uint64_t pushed_ = 0;
   int x_ = 0, y_ = 0;
-  std::vector<uint8_t> left_, right_, out_;
-  std::vector<uint8_t> right_mirror_;  // each row of right_ reversed: column()'s loop over d reads forward
+  std::vector<uint8_t> left_, right_, out_;  // right_: the scalar path (w > 15) only
+  std::vector<uint8_t> right_mirror_;  // each row of the right image reversed: loops over d read forward
   std::vector<uint32_t> col_sad_, col_sim_;  // [column][d]: sums over the w rows ending at the current row
   std::vector<uint32_t> sum_sad_, sum_sim_;  // per d, window sums of the pixel being selected
   // The vector path (w <= 15): kernel_ is null for wider windows.
