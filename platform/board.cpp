@@ -385,7 +385,7 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     fwb = std::make_unique<FirmwareBoard>(
         FirmwareBoardParts{sram, {cam[0].get(), cam[1].get()}, ports, memctrl, pum, vgam, ctrl, puclk, W, H, spec,
                            cam_hz, xclkin, camcfg[0].sensor, switches, uint32_t(frames)},
-        program, cfg["firmware"]["quantum_us"].get<double>());
+        program, cfg["firmware"]["quantum_us"].get<double>(), cfg["firmware"]["watchdog_s"].get<double>());
   }
 
   // ---------------------------------------------------------------- bookkeeping hooks

@@ -713,7 +713,8 @@ struct FirmwareBoard::Impl {
   }
 };
 
-FirmwareBoard::FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us)
+FirmwareBoard::FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us,
+                             double watchdog_s)
     : impl_(std::make_unique<Impl>(*this, parts)) {
   const sw::ScenarioEntry* entry = nullptr;
   for (std::size_t i = 0; i < sw::kNumScenarios; ++i)
@@ -734,6 +735,7 @@ FirmwareBoard::FirmwareBoard(const FirmwareBoardParts& parts, const std::string&
   cpu::FirmwareRunner::Config rc;
   rc.program = program;
   rc.quantum = sc_core::sc_time(quantum_us, sc_core::SC_US);
+  rc.watchdog_s = watchdog_s;
   rc.irq_status_addr = rm::kIrqBase + rm::irq::STATUS;
   rc.volatile_read = [](uint32_t addr) {
     for (const auto& b : rm::kBlocks)

@@ -55,7 +55,8 @@ class FirmwareBoard {
  public:
   // Builds the MMIO side and installs the hooks on the controller, cameras, PU and VGA.
   // Throws InputError for an unknown program (the message lists the known ones).
-  FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us);
+  // watchdog_s: wall seconds of firmware code without a HAL call that ends the process (0 = off).
+  FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us, double watchdog_s);
   ~FirmwareBoard();
 
   // Narrows the controller's step limit to the firmware's horizon and notices new FIFO losses

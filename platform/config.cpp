@@ -27,7 +27,7 @@ const json& default_config() {
   "pu": {"arch": 5, "core": "model", "threshold": 10},
   "vga": {"display": "disparity", "false_colour": false, "screenshots": true},
   "board": {"switches": 0},
-  "firmware": {"program": "", "time_limit_ms": 2000.0, "quantum_us": 1.0},
+  "firmware": {"program": "", "time_limit_ms": 2000.0, "quantum_us": 1.0, "watchdog_s": 10.0},
   "log": {"level": "warning", "modules": {}}
 })JSON");
   return d;
@@ -138,6 +138,7 @@ void validate_config(const json& c) {
     throw InputError("configuration key 'board.switches' sets SW[7:0]; those mirror pu.threshold (use --threshold)");
   check_range(c, "firmware.time_limit_ms", 0.001, 1e6);
   check_range(c, "firmware.quantum_us", 0.001, 1000);
+  check_range(c, "firmware.watchdog_s", 0, 86400);
   check_enum(c, "log.level", {"debug", "info", "warning", "error"});
   for (auto it = c["log"]["modules"].begin(); it != c["log"]["modules"].end(); ++it)
     check_enum(c, "log.modules." + it.key(), {"debug", "info", "warning", "error"});

@@ -1,7 +1,9 @@
 #include "cpu/firmware_runner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 namespace stereovp::cpu {
 
@@ -17,6 +19,52 @@ FirmwareRunner::FirmwareRunner(sc_core::sc_module_name name, Entry entry, const 
   qk_.reset();
   SC_HAS_PROCESS(FirmwareRunner);
   SC_THREAD(run);
+}
+
+FirmwareRunner::~FirmwareRunner() { stop_watchdog(); }
+
+void FirmwareRunner::stop_watchdog() {
+  if (!watchdog_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lk(wd_mutex_);
+    wd_stop_ = true;
+  }
+  wd_cv_.notify_all();
+  watchdog_.join();
+}
+
+void FirmwareRunner::watchdog_loop() {
+  using clock = std::chrono::steady_clock;
+  const auto limit = std::chrono::duration<double>(cfg_.watchdog_s);
+  const auto poll = std::min<clock::duration>(std::chrono::duration_cast<clock::duration>(limit / 4),
+                                              std::chrono::milliseconds(250));
+  std::uint64_t progress = hal_progress_.load(std::memory_order_relaxed);
+  std::uint64_t entries = hal_entries_.load(std::memory_order_relaxed);
+  auto since = clock::now();  // no progress since then
+  std::unique_lock<std::mutex> lk(wd_mutex_);
+  while (!wd_cv_.wait_for(lk, poll, [this] { return wd_stop_; })) {
+    const std::uint64_t p = hal_progress_.load(std::memory_order_relaxed);
+    const std::uint64_t e = hal_entries_.load(std::memory_order_relaxed);
+    const bool in_hal = hal_depth_.load(std::memory_order_relaxed) != 0;
+    const auto now = clock::now();
+    // Progress, or one HAL call still running since the last look (the simulation working
+    // inside hal_wait_irq, say). A loop of calls that move no time on enters new ones.
+    const bool same_call = in_hal && e == entries;
+    entries = e;
+    if (p != progress || same_call) {
+      progress = p;
+      since = now;
+      continue;
+    }
+    if (now - since < limit) continue;
+    // The simulation thread is stuck in host code and cannot be unwound: report and leave.
+    std::fprintf(stderr,
+                 "stereovp: error: firmware %s made no HAL call for %.1f s of wall time (a loop that never "
+                 "reads a register, waits or delays?); stopped (firmware.watchdog_s = %g)\n",
+                 cfg_.program.c_str(), std::chrono::duration<double>(now - since).count(), cfg_.watchdog_s);
+    std::fflush(stderr);
+    std::_Exit(kWatchdogExitStatus);
+  }
 }
 
 FirmwareRunner* FirmwareRunner::current() { return g_current; }
@@ -39,7 +87,11 @@ ps_t FirmwareRunner::horizon() const {
 void FirmwareRunner::run() {
   g_current = this;
   log(1, "firmware " + cfg_.program + " starts");
+  if (cfg_.watchdog_s > 0 && !watchdog_.joinable()) watchdog_ = std::thread([this] { watchdog_loop(); });
+  hal_depth_.fetch_sub(1, std::memory_order_relaxed);
   exit_code_ = entry_();
+  hal_depth_.fetch_add(1, std::memory_order_relaxed);
+  stop_watchdog();
   sync();
   finish_ps_ = now_ps();
   finished_ = true;
@@ -82,6 +134,7 @@ int FirmwareRunner::transport(tlm::tlm_command cmd, std::uint32_t addr, std::uin
 }
 
 int FirmwareRunner::read32(std::uint32_t addr, std::uint32_t* value) {
+  const HalCall hal(*this);
   ++stats_.reads;
   if (cfg_.volatile_read && cfg_.volatile_read(addr)) sync();
   std::uint32_t v = 0;
@@ -91,12 +144,14 @@ int FirmwareRunner::read32(std::uint32_t addr, std::uint32_t* value) {
 }
 
 int FirmwareRunner::write32(std::uint32_t addr, std::uint32_t value) {
+  const HalCall hal(*this);
   ++stats_.writes;
   sync();
   return transport(tlm::TLM_WRITE_COMMAND, addr, &value);
 }
 
 std::uint32_t FirmwareRunner::wait_irq(std::uint32_t mask, std::uint32_t timeout_us) {
+  const HalCall hal(*this);
   ++stats_.irq_waits;
   sync();
   const ps_t deadline = now_ps() + ps_t(timeout_us) * 1000000;
@@ -127,13 +182,18 @@ std::uint32_t FirmwareRunner::wait_irq(std::uint32_t mask, std::uint32_t timeout
 }
 
 void FirmwareRunner::delay_us(std::uint32_t us) {
+  const HalCall hal(*this);
   qk_.inc(ps(ps_t(us) * 1000000));
   if (qk_.need_sync()) sync();
 }
 
-std::uint64_t FirmwareRunner::time_us() { return local_ps() / 1000000; }
+std::uint64_t FirmwareRunner::time_us() {
+  const HalCall hal(*this);
+  return local_ps() / 1000000;
+}
 
 void FirmwareRunner::log(int level, const std::string& msg) {
+  const HalCall hal(*this);
   if (level >= 3) ++stats_.errors_logged;
   char t[32];
   std::snprintf(t, sizeof t, "[%.3f us] ", static_cast<double>(local_ps()) / 1e6);

@@ -15,9 +15,13 @@
 // The other direction: horizon() is the earliest time at which the firmware may access the bus
 // next. Models whose decisions depend on registers (the memory controller) never decide beyond
 // it, so a firmware write is never "in the past" of a decision already taken (docs/firmware.md).
+#include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <systemc>
@@ -43,8 +47,15 @@ class FirmwareRunner : public sc_core::sc_module {
     std::function<bool(std::uint32_t addr)> volatile_read;    // reads that need a sync first
     std::uint32_t irq_status_addr = 0, timer_addr = 0;        // bus addresses the HAL uses
     std::function<void(int level, const std::string&)> log;   // firmware messages
+    // Host code between two HAL calls cannot be preempted: a loop that never calls the HAL would
+    // hang the process before any simulated-time limit. After this much wall time spent in
+    // firmware code without a HAL call the process prints a message and exits with
+    // kWatchdogExitStatus (0 = off). Time inside HAL calls (the simulation running) never counts.
+    double watchdog_s = 0;
   };
+  static constexpr int kWatchdogExitStatus = 5;  // the status of a failed firmware run (docs/firmware.md)
   FirmwareRunner(sc_core::sc_module_name name, Entry entry, const Config& cfg, irq::IrqController& irq);
+  ~FirmwareRunner() override;
 
   // Earliest simulated time the firmware can next access the bus (kNever once it returned).
   ps_t horizon() const;
@@ -69,6 +80,24 @@ class FirmwareRunner : public sc_core::sc_module {
 
  private:
   void run();
+  void watchdog_loop();
+  void stop_watchdog();
+  // Marks the span of a HAL call (nested ones too: log() from run()); the watchdog counts only
+  // time at depth 0, i.e. in firmware code. Only a call after which the firmware's time has moved
+  // on counts as progress: a loop of hal_time_us(), hal_log() or hal_delay_us(0) never ends either.
+  struct HalCall {
+    explicit HalCall(FirmwareRunner& r) : r_(r), start_ps_(r.local_ps()) {
+      r_.hal_depth_.fetch_add(1, std::memory_order_relaxed);
+      r_.hal_entries_.fetch_add(1, std::memory_order_relaxed);
+    }
+    ~HalCall() {
+      if (r_.local_ps() != start_ps_) r_.hal_progress_.fetch_add(1, std::memory_order_relaxed);
+      r_.hal_depth_.fetch_sub(1, std::memory_order_relaxed);
+    }
+    FirmwareRunner& r_;
+    ps_t start_ps_;
+  };
+
   int transport(tlm::tlm_command cmd, std::uint32_t addr, std::uint32_t* data);
   void sync();
   ps_t local_ps() const;
@@ -85,6 +114,14 @@ class FirmwareRunner : public sc_core::sc_module {
   int exit_code_ = -1;
   ps_t finish_ps_ = 0;
   Stats stats_;
+  // Watchdog thread state (the only data shared with the simulation thread).
+  std::atomic<int> hal_depth_{1};  // 0 only while firmware code runs (1 before it starts and after it returns)
+  std::atomic<std::uint64_t> hal_progress_{0};  // HAL calls after which the firmware's time had moved on
+  std::atomic<std::uint64_t> hal_entries_{0};   // HAL calls entered
+  std::mutex wd_mutex_;
+  std::condition_variable wd_cv_;
+  bool wd_stop_ = false;
+  std::thread watchdog_;
 };
 
 }  // namespace stereovp::cpu

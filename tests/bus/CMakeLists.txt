@@ -1,2 +1,3 @@
 stereovp_add_test(test_bus SOURCES test_bus.cpp LIBS stereovp_irq SYSTEMC LABELS bus)
 stereovp_add_test(test_firmware_runner SOURCES test_firmware_runner.cpp LIBS stereovp_firmware SYSTEMC LABELS bus)
+stereovp_add_test(test_firmware_watchdog SOURCES test_firmware_watchdog.cpp LIBS stereovp_firmware SYSTEMC LABELS bus)
