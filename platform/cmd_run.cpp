@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "config.h"
 #include "golden/errors.h"
 #include "golden/image_io.h"
+#include "golden/image_writer.h"
 
 namespace stereovp::cli {
 
@@ -77,13 +79,18 @@ void add_run_command(CLI::App& app) {
     golden::check_writable((fs::path(o->out) / "config.json").string());
     write_text(fs::path(o->out) / "config.json", cfg.dump(2));
 
-    const platform::BoardResult r =
+    // The PNGs (VGA screenshots during the run, disparity maps after it) are encoded on a second
+    // thread; all are on disk, or the first write error thrown, before stats.json is written.
+    golden::ImageWriter png_writer;
+    const golden::ScopedImageWriter install(png_writer);
+    platform::BoardResult r =
         platform::run_board(cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true);
     for (size_t n = 0; n < r.disparity.size(); ++n) {
       char name[64];
       std::snprintf(name, sizeof name, "disparity_%04zu.png", n);
-      golden::write_image((fs::path(o->out) / name).string(), r.disparity[n]);
+      png_writer.submit((fs::path(o->out) / name).string(), std::move(r.disparity[n]));
     }
+    png_writer.flush();
     write_text(fs::path(o->out) / "stats.json", r.stats.dump(2));
     if (!o->quiet) {
       const auto& s = r.stats;

@@ -3,6 +3,7 @@ add_library(stereovp_golden STATIC
   arch.cpp
   camera_gray.cpp
   image_io.cpp
+  image_writer.cpp
   evaluator.cpp
   matcher.cpp
   pixel_stream_matcher.cpp
@@ -15,7 +16,7 @@ add_library(stereovp_golden STATIC
   stream_kernel_avx512.cpp
 )
 target_include_directories(stereovp_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(stereovp_golden PUBLIC ${OpenCV_LIBS})
+target_link_libraries(stereovp_golden PUBLIC ${OpenCV_LIBS} Threads::Threads)
 target_include_directories(stereovp_golden SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(stereovp_golden PRIVATE ${STEREOVP_WARNINGS})
 # One copy of the inner loops per instruction set (sad_kernel.inc for SadMatcher, stream_kernel.inc

@@ -80,6 +80,10 @@ void check_image_writable(const std::string& path) {
 
 void write_image(const std::string& path, const cv::Mat& image) {
   check_image_writable(path);
+  write_image_unchecked(path, image);
+}
+
+void write_image_unchecked(const std::string& path, const cv::Mat& image) {
   const fs::path p(path);
   // Keep the extension so OpenCV picks the encoder; the dot-prefixed name marks it as partial.
   const fs::path tmp = (p.has_parent_path() ? p.parent_path() : fs::path(".")) /

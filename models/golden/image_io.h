@@ -16,6 +16,10 @@ cv::Mat read_raw_image(const std::string& path, const std::string& role);
 
 void write_image(const std::string& path, const cv::Mat& image);
 
+// write_image without its check_image_writable (done already, e.g. on another thread): the
+// temporary file, the encoder and the rename, with the same errors.
+void write_image_unchecked(const std::string& path, const cv::Mat& image);
+
 // Checks up front that a file can be created at path (so no work is done before a
 // predictable failure); does not leave the file behind.
 void check_writable(const std::string& path);

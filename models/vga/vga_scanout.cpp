@@ -11,6 +11,7 @@
 
 #include "golden/errors.h"
 #include "golden/image_io.h"
+#include "golden/image_writer.h"
 
 namespace stereovp::vga {
 
@@ -284,7 +285,9 @@ void VgaScanout::finish_frame() {
   if (cfg_.capture_frames.count(f)) {
     cv::Mat img = render(last_raw_, last_lost_);
     if (!cfg_.png_pattern.empty()) {
-      golden::write_image(png_path(f), img);
+      // Through the run's background writer if one is installed (golden/image_writer.h): it gets
+      // its own copy, or this image itself when nothing here keeps it.
+      golden::write_image_deferred(png_path(f), cfg_.retain_captures ? img.clone() : std::move(img));
       ++stats_.pngs_written;
     }
     if (cfg_.retain_captures) captures_[f] = std::move(img);

@@ -44,7 +44,8 @@ struct ScanoutConfig {
   std::uint64_t frames = 0;       // frames to scan out; 0 = unbounded. The schedule ends after them.
   std::set<std::uint64_t> capture_frames;  // frames whose monitor image is kept / written
   // If non-empty: each captured frame is written at its completion to this printf pattern with one
-  // integer conversion (e.g. "out/vga_%04d.png"); otherwise write_png() writes on request.
+  // integer conversion (e.g. "out/vga_%04d.png"), by golden::write_image_deferred (in the background
+  // while a golden::ScopedImageWriter is installed); otherwise write_png() writes on request.
   std::string png_pattern;
   bool retain_captures = true;    // keep captured images in memory (capture(), write_png())
   std::size_t max_underflow_positions = 256;  // length of the bounded list of underflow positions
