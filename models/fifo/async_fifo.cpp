@@ -48,6 +48,7 @@ AsyncFifo::AsyncFifo(const Config& cfg) : cfg_(cfg) {
     throw InputError("fifo " + cfg.name + ": clock frequency must be > 0");
   edge_[kWrite] = EdgeCalc(cfg.wclk);
   edge_[kRead] = EdgeCalc(cfg.rclk);
+  dmask_ = cfg.depth - 1;
   mask_ = cfg.width == 32 ? 0xffffffffu : ((1u << cfg.width) - 1u);
   mem_.assign(cfg.depth, 0);
 }
@@ -59,55 +60,61 @@ void AsyncFifo::attach(Side s, SideSchedule* sched) {
   ext_[s].sched = sched;
 }
 
-std::uint64_t AsyncFifo::own_count(Side s, std::int64_t k) const {
+template <AsyncFifo::Side S>
+std::uint64_t AsyncFifo::own_count(std::int64_t k) const {
   // Every own access is at time <= t(k) when the last one is at an edge <= k (edge times never
   // decrease): the commonest case, without computing t(k).
-  return last_edge_[s] <= k ? log_[s].total() : log_[s].count_le(edge(s, static_cast<std::uint64_t>(k)));
+  return last_edge_[S] <= k ? log_[S].total() : log_[S].count_le(edge(S, static_cast<std::uint64_t>(k)));
 }
 
-std::uint64_t AsyncFifo::synced_count(Side s, std::int64_t k, int lag) {
+template <AsyncFifo::Side S>
+std::uint64_t AsyncFifo::synced_count(std::int64_t k, int lag) {
   if (k < lag) return 0;  // synchronizer flops still hold their reset value
-  const Side o = static_cast<Side>(1 - s);
-  const ps_t t = edge(s, static_cast<std::uint64_t>(k - lag));
-  // Only one side can be attached: advancing o is all that advance_attached_to would do.
-  if (ext_[o].sched) advance_side(o, t);
-  return log_[o].count_lt(t);
+  constexpr Side O = S == kWrite ? kRead : kWrite;
+  const ps_t t = edge(S, static_cast<std::uint64_t>(k - lag));
+  // Only one side can be attached: advancing O is all that advance_attached_to would do.
+  if (ext_[O].sched) advance_side<O>(t);
+  return log_[O].count_lt(t);
 }
 
-bool AsyncFifo::flag_after(Side s, std::int64_t k) {
-  if (k < 0) return s == kRead;  // reset: empty, not full
-  const std::uint64_t other = synced_count(s, k, 2), own = own_count(s, k);
-  return s == kWrite ? own - other == cfg_.depth : own == other;
+template <AsyncFifo::Side S>
+bool AsyncFifo::flag_after(std::int64_t k) {
+  if (k < 0) return S == kRead;  // reset: empty, not full
+  const std::uint64_t other = synced_count<S>(k, 2), own = own_count<S>(k);
+  return S == kWrite ? own - other == cfg_.depth : own == other;
 }
 
-unsigned AsyncFifo::level_after(Side s, std::int64_t k) {
+template <AsyncFifo::Side S>
+unsigned AsyncFifo::level_after(std::int64_t k) {
   if (k < 0) return 0;
-  const std::uint64_t other = synced_count(s, k, 1), own = own_count(s, k);
-  return static_cast<unsigned>(s == kWrite ? own - other : other - own);
+  const std::uint64_t other = synced_count<S>(k, 1), own = own_count<S>(k);
+  return static_cast<unsigned>(S == kWrite ? own - other : other - own);
 }
 
-bool AsyncFifo::wfull_after(std::int64_t k) { return flag_after(kWrite, k); }
-bool AsyncFifo::rempty_after(std::int64_t i) { return flag_after(kRead, i); }
-unsigned AsyncFifo::wlevel_after(std::int64_t k) { return level_after(kWrite, k); }
-unsigned AsyncFifo::rlevel_after(std::int64_t i) { return level_after(kRead, i); }
+bool AsyncFifo::wfull_after(std::int64_t k) { return flag_after<kWrite>(k); }
+bool AsyncFifo::rempty_after(std::int64_t i) { return flag_after<kRead>(i); }
+unsigned AsyncFifo::wlevel_after(std::int64_t k) { return level_after<kWrite>(k); }
+unsigned AsyncFifo::rlevel_after(std::int64_t i) { return level_after<kRead>(i); }
 
-void AsyncFifo::accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out) {
-  if (s == kWrite) {
-    mem_[w_total() % cfg_.depth] = in & mask_;
-    log_[kWrite].t.push_back(t);
-    if (log_[kWrite].t.size() == kGcThreshold + 1) update_gc_due();
-    last_edge_[kWrite] = static_cast<std::int64_t>(k);
+template <AsyncFifo::Side S>
+void AsyncFifo::accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out) {
+  Log& l = log_[S];
+  if constexpr (S == kWrite) {
+    mem_[l.total() & dmask_] = in & mask_;
+  } else {
+    if (out) *out = mem_[l.total() & dmask_];
+  }
+  l.t.push_back(t);
+  if (l.t.size() == kGcThreshold + 1) update_gc_due();
+  last_edge_[S] = static_cast<std::int64_t>(k);
+  if constexpr (S == kWrite) {
     ++stats_.writes;
     // The level is W - R(< t(k-1)) <= W - synced_seen for an attached writer (a lower bound of R
     // at an edge <= k-1): the level, and its search, only when it can raise the high water.
     const Ext& x = ext_[kWrite];
     if (!x.sched || x.synced_edge > static_cast<std::int64_t>(k) - 1 || w_total() - x.synced_seen > stats_.high_water)
-      stats_.high_water = std::max(stats_.high_water, level_after(kWrite, static_cast<std::int64_t>(k)));
+      stats_.high_water = std::max(stats_.high_water, level_after<kWrite>(static_cast<std::int64_t>(k)));
   } else {
-    if (out) *out = mem_[r_total() % cfg_.depth];
-    log_[kRead].t.push_back(t);
-    if (log_[kRead].t.size() == kGcThreshold + 1) update_gc_due();
-    last_edge_[kRead] = static_cast<std::int64_t>(k);
     ++stats_.reads;
   }
   log_[0].newest = log_[1].newest = std::max(log_[0].newest, t);
@@ -129,89 +136,98 @@ void AsyncFifo::update_gc_due() {
     if (l.t.size() > kGcThreshold) gc_due_ps_ = std::min(gc_due_ps_, l.t.front() + kHistoryPs);
 }
 
-bool AsyncFifo::attached_blocked(Side s, std::int64_t k) {
-  if (k < 2) return flag_after(s, k);
-  Ext& x = ext_[s];
+template <AsyncFifo::Side S>
+bool AsyncFifo::attached_blocked(std::int64_t k) {
+  if (k < 2) return flag_after<S>(k);
+  Ext& x = ext_[S];
   // The request is at edge k + 1 > every own access: the own count is the total. The other side
   // is direct (only one is attached): nothing to advance. The flag is clear against a lower bound
   // of the other side's count -- the usual case, as the processing unit only asks when it is --
   // then clear against the exact one; only otherwise is the log searched.
-  const std::uint64_t own = log_[s].total();
+  const std::uint64_t own = log_[S].total();
   const std::int64_t ks = k - 2;
   const auto blocked_by = [&](std::uint64_t other) {
-    return s == kWrite ? own - other == cfg_.depth : own == other;
+    return S == kWrite ? own - other == cfg_.depth : own == other;
   };
   const auto clear_by = [&](std::uint64_t other) {
-    return s == kWrite ? own - other < cfg_.depth : own < other;
+    return S == kWrite ? own - other < cfg_.depth : own < other;
   };
   if (x.synced_edge <= ks && clear_by(x.synced_seen)) return false;
-  x.synced_seen = log_[1 - s].count_lt(edge(s, static_cast<std::uint64_t>(ks)));
+  x.synced_seen = log_[1 - S].count_lt(edge(S, static_cast<std::uint64_t>(ks)));
   x.synced_edge = ks;
   return blocked_by(x.synced_seen);
 }
 
-bool AsyncFifo::step_attached(Side s, ps_t t_limit) {
-  Ext& x = ext_[s];
-  if (!x.sched || x.ended) return false;
-  const Clock& c = clock(s);
-  if (!x.have_next) {
-    const std::uint64_t e = x.sched->next_request(x.min_edge);
-    if (e == kNever) {
-      x.ended = true;
-      return false;
+void AsyncFifo::throw_undeclared(Side s, std::uint64_t h, ps_t t_limit) const {
+  throw std::logic_error("fifo " + cfg_.name +
+                         ": producer/consumer schedule not declared ahead of the controller (declared through " +
+                         (h == kNever ? std::string("the end") : std::to_string(clock(s).edge(h))) + " ps, asked up to " +
+                         std::to_string(t_limit) + " ps)");
+}
+
+void AsyncFifo::throw_backwards() const { throw std::logic_error("fifo " + cfg_.name + ": schedule went backwards"); }
+
+template <AsyncFifo::Side S>
+bool AsyncFifo::run_attached(ps_t t_limit, std::uint64_t want) {
+  Ext& x = ext_[S];
+  if (!x.sched) return false;
+  SideSchedule* const sched = x.sched;
+  while (log_[S].total() < want) {
+    if (x.ended) return false;
+    if (!x.have_next) {
+      const std::uint64_t e = sched->next_request(x.min_edge);
+      if (e == kNever) {
+        x.ended = true;
+        return false;
+      }
+      if (e == kNotYetKnown) {
+        const std::uint64_t h = sched->horizon();
+        const ps_t declared = h == kNever ? 0 : edge(S, h + 1);  // EdgeCalc: the same time without divisions
+        if (h == kNever || declared < t_limit) throw_undeclared(S, h, t_limit);
+        x.quiet_ps = declared;  // no request at an edge <= h: nothing to evaluate before that edge's time
+        return false;
+      }
+      if (e < x.min_edge) throw_backwards();
+      x.next = e;
+      x.next_ps = edge(S, e);
+      x.have_next = true;
     }
-    if (e == kNotYetKnown) {
-      const std::uint64_t h = x.sched->horizon();
-      const ps_t declared = h == kNever ? 0 : edge(s, h + 1);  // EdgeCalc: the same time without divisions
-      if (h == kNever || declared < t_limit)
-        throw std::logic_error("fifo " + cfg_.name +
-                               ": producer/consumer schedule not declared ahead of the controller (declared through " +
-                               (h == kNever ? std::string("the end") : std::to_string(c.edge(h))) + " ps, asked up to " +
-                               std::to_string(t_limit) + " ps)");
-      x.quiet_ps = declared;  // no request at an edge <= h: nothing to evaluate before that edge's time
-      return false;
+    const ps_t te = x.next_ps;
+    if (te >= t_limit) return false;
+    const bool blocked = attached_blocked<S>(static_cast<std::int64_t>(x.next) - 1);
+    if (!blocked) {
+      std::uint32_t word = 0;
+      const std::uint32_t in = S == kWrite ? sched->data(x.seq) : 0;
+      accept<S>(x.next, te, in, &word);
+      sched->outcome(x.seq, x.next, true, S == kWrite ? (in & mask_) : word);
+      ++x.seq;
+      x.min_edge = x.next + 1;
+      x.have_next = false;
+    } else if (sched->hold()) {
+      ++(S == kWrite ? stats_.write_stalls : stats_.read_stalls);
+      ++x.next;  // the request stays asserted on the next edge
+      x.next_ps = edge(S, x.next);
+    } else {
+      (S == kWrite ? stats_.overflow : stats_.underflow).add(te);
+      sched->outcome(x.seq, x.next, false, 0);
+      ++x.seq;
+      x.min_edge = x.next + 1;
+      x.have_next = false;
     }
-    if (e < x.min_edge) throw std::logic_error("fifo " + cfg_.name + ": schedule went backwards");
-    x.next = e;
-    x.next_ps = edge(s, e);
-    x.have_next = true;
-  }
-  const ps_t te = x.next_ps;
-  if (te >= t_limit) return false;
-  const bool blocked = attached_blocked(s, static_cast<std::int64_t>(x.next) - 1);
-  if (!blocked) {
-    std::uint32_t word = 0;
-    const std::uint32_t in = s == kWrite ? x.sched->data(x.seq) : 0;
-    accept(s, x.next, te, in, &word);
-    x.sched->outcome(x.seq, x.next, true, s == kWrite ? (in & mask_) : word);
-    ++x.seq;
-    x.min_edge = x.next + 1;
-    x.have_next = false;
-  } else if (x.sched->hold()) {
-    ++(s == kWrite ? stats_.write_stalls : stats_.read_stalls);
-    ++x.next;  // the request stays asserted on the next edge
-    x.next_ps = edge(s, x.next);
-  } else {
-    (s == kWrite ? stats_.overflow : stats_.underflow).add(te);
-    x.sched->outcome(x.seq, x.next, false, 0);
-    ++x.seq;
-    x.min_edge = x.next + 1;
-    x.have_next = false;
   }
   return true;
 }
 
 void AsyncFifo::advance_attached_to(ps_t t) {
-  for (int s = 0; s < 2; ++s)
-    if (ext_[s].sched) advance_side(static_cast<Side>(s), t);
+  if (ext_[kWrite].sched) advance_side<kWrite>(t);
+  if (ext_[kRead].sched) advance_side<kRead>(t);
 }
 
 ps_t AsyncFifo::attached_accept_time(std::uint64_t n, ps_t t_limit) {
   int s = ext_[kWrite].sched ? kWrite : (ext_[kRead].sched ? kRead : -1);
   if (s < 0) return kNever;
   Log& l = log_[s];
-  while (l.total() < n)
-    if (!step_attached(static_cast<Side>(s), t_limit)) return kNever;
+  if (l.total() < n && !(s == kWrite ? run_attached<kWrite>(t_limit, n) : run_attached<kRead>(t_limit, n))) return kNever;
   if (n == 0 || n <= l.base) return 0;
   return l.t[n - 1 - l.base];
 }
@@ -228,11 +244,11 @@ bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
     throw std::logic_error("fifo " + cfg_.name + ": write behind the evaluated reader (causality)");
   last_direct_edge_[kWrite] = static_cast<std::int64_t>(k);
   last_direct_ps_[kWrite] = t;
-  if (flag_after(kWrite, static_cast<std::int64_t>(k) - 1)) {
+  if (flag_after<kWrite>(static_cast<std::int64_t>(k) - 1)) {
     stats_.overflow.add(t);
     return false;
   }
-  accept(kWrite, k, t, data, nullptr);
+  accept<kWrite>(k, t, data, nullptr);
   return true;
 }
 
@@ -246,11 +262,11 @@ bool AsyncFifo::read_edge(std::uint64_t i, std::uint32_t* data) {
     throw std::logic_error("fifo " + cfg_.name + ": read behind the evaluated writer (causality)");
   last_direct_edge_[kRead] = static_cast<std::int64_t>(i);
   last_direct_ps_[kRead] = t;
-  if (flag_after(kRead, static_cast<std::int64_t>(i) - 1)) {
+  if (flag_after<kRead>(static_cast<std::int64_t>(i) - 1)) {
     stats_.underflow.add(t);
     return false;
   }
-  accept(kRead, i, t, 0, data);
+  accept<kRead>(i, t, 0, data);
   return true;
 }
 

@@ -67,7 +67,7 @@ class AsyncFifo {
   bool write_edge(std::uint64_t k, std::uint32_t data);
   bool read_edge(std::uint64_t i, std::uint32_t* data);
   // Word a FWFT read at edge i would return (the head), valid when not empty.
-  std::uint32_t head() const { return mem_[r_total() % cfg_.depth]; }
+  std::uint32_t head() const { return mem_[r_total() & dmask_]; }
 
   // Registered flags and pointer-difference levels after edge k of their own domain
   // (k = -1: reset state). These advance the attached side as needed.
@@ -97,7 +97,7 @@ class AsyncFifo {
   // accepted accesses of side s at times < t (no evaluation is triggered), the n-th word written
   // (0-based, valid while it is in the FIFO), and the time of the direct side's last access.
   std::uint64_t count_before(Side s, ps_t t) const { return log_[s].count_lt(t); }
-  std::uint32_t word(std::uint64_t n) const { return mem_[n % cfg_.depth]; }
+  std::uint32_t word(std::uint64_t n) const { return mem_[n & dmask_]; }
   ps_t last_direct_ps(Side s) const { return last_direct_ps_[s]; }
 
  private:
@@ -156,23 +156,28 @@ class AsyncFifo {
     ps_t quiet_ps = 0;
   };
 
-  bool flag_after(Side s, std::int64_t k);
-  unsigned level_after(Side s, std::int64_t k);
-  std::uint64_t own_count(Side s, std::int64_t k) const;
-  // Accesses of the other side that crossed the synchronizer by edge k of s (before t(k - lag)),
+  // The hot paths are templates on the side: every field offset is a constant and the side's
+  // branches fold (the public entry points name the side).
+  template <Side S> bool flag_after(std::int64_t k);
+  template <Side S> unsigned level_after(std::int64_t k);
+  template <Side S> std::uint64_t own_count(std::int64_t k) const;
+  // Accesses of the other side that crossed the synchronizer by edge k of S (before t(k - lag)),
   // evaluating an attached other side that far first.
-  std::uint64_t synced_count(Side s, std::int64_t k, int lag);
-  bool step_attached(Side s, ps_t t_limit);  // one request; false if none before t_limit
-  bool attached_blocked(Side s, std::int64_t k);  // flag_after(s, k) for the next request of attached s
-  // Evaluates attached side a for its edges at times < t. Most queries find its pending request
-  // already known and not before t (step_attached would return false): no call for those.
-  void advance_side(Side a, ps_t t) {
-    const Ext& x = ext_[a];
+  template <Side S> std::uint64_t synced_count(std::int64_t k, int lag);
+  // Evaluates attached side S's requests at times < t_limit, in order, until its accepted total
+  // reaches `want` (then true) or no request is left before t_limit (then false).
+  template <Side S> bool run_attached(ps_t t_limit, std::uint64_t want);
+  template <Side S> bool attached_blocked(std::int64_t k);  // flag_after<S>(k) for the next request of attached S
+  // Evaluates attached side A for its edges at times < t. Most queries find its pending request
+  // already known and not before t (run_attached would do nothing): no call for those.
+  template <Side A> void advance_side(ps_t t) {
+    const Ext& x = ext_[A];
     if (x.have_next ? x.next_ps >= t : t <= x.quiet_ps) return;
-    while (step_attached(a, t)) {
-    }
+    run_attached<A>(t, kNever);
   }
-  void accept(Side s, std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);  // t = edge(s, k)
+  template <Side S> void accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);  // t = edge(S, k)
+  [[noreturn]] void throw_undeclared(Side s, std::uint64_t horizon, ps_t t_limit) const;
+  [[noreturn]] void throw_backwards() const;
   // Called on every accept. A trim (gc_logs) pops only entries older than the newest access
   // minus the history from a log above the threshold; until the newest access passes gc_due_ps_
   // it would pop nothing and only raise the floor, which count_lt_search derives instead.
@@ -190,6 +195,7 @@ class AsyncFifo {
   Config cfg_;
   EdgeCalc edge_[2];  // cfg_.wclk, cfg_.rclk
   std::uint32_t mask_;
+  std::uint64_t dmask_ = 0;  // depth - 1 (a power of two: index = count & dmask_)
   std::vector<std::uint32_t> mem_;
   Log log_[2];
   Ext ext_[2];
