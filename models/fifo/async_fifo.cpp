@@ -104,8 +104,8 @@ void AsyncFifo::accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t*
   } else {
     if (out) *out = mem_[l.total() & dmask_];
   }
-  l.t.push_back(t);
-  if (l.t.size() == kGcThreshold + 1) update_gc_due();
+  l.push(t);
+  if (l.tot - l.base == kGcThreshold + 1) update_gc_due();
   last_edge_[S] = static_cast<std::int64_t>(k);
   if constexpr (S == kWrite) {
     ++stats_.writes;

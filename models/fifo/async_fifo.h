@@ -126,13 +126,17 @@ class AsyncFifo {
   struct Log {
     Times t;
     std::uint64_t base = 0;  // entries dropped from the front
+    std::uint64_t tot = 0;   // base + t.size(), kept by push (asked on every query)
     ps_t floor = 0;          // all dropped entries were < floor (and see count_lt_search)
     ps_t newest = 0;         // newest accepted access of either log (kept by accept)
-    std::uint64_t total() const { return base + t.size(); }
+    std::uint64_t total() const { return tot; }
+    void push(ps_t x) {
+      t.push_back(x);
+      ++tot;
+    }
     std::uint64_t count_lt(ps_t x) const {
       // Inline the commonest answer, every entry before x (then x > floor: no history check).
-      const std::size_t n = t.size();
-      if (n != 0 && t.back() < x) return base + n;
+      if (tot != base && t.back() < x) return tot;
       return count_lt_search(x);
     }
     std::uint64_t count_lt_search(ps_t x) const;
