@@ -111,9 +111,14 @@ void AsyncFifo::accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t*
     ++stats_.writes;
     // The level is W - R(< t(k-1)) <= W - synced_seen for an attached writer (a lower bound of R
     // at an edge <= k-1): the level, and its search, only when it can raise the high water.
+    // A write is accepted only below the depth, so no level exceeds it: once the mark is the
+    // depth, only the level query's evaluation of an attached reader remains (same callbacks).
     const Ext& x = ext_[kWrite];
-    if (!x.sched || x.synced_edge > static_cast<std::int64_t>(k) - 1 || w_total() - x.synced_seen > stats_.high_water)
+    if (stats_.high_water == cfg_.depth) {
+      if (ext_[kRead].sched && k >= 1) advance_side<kRead>(edge(kWrite, k - 1));
+    } else if (!x.sched || x.synced_edge > static_cast<std::int64_t>(k) - 1 || w_total() - x.synced_seen > stats_.high_water) {
       stats_.high_water = std::max(stats_.high_water, level_after<kWrite>(static_cast<std::int64_t>(k)));
+    }
   } else {
     ++stats_.reads;
   }
