@@ -257,7 +257,7 @@ bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
   return true;
 }
 
-bool AsyncFifo::read_edge(std::uint64_t i, std::uint32_t* data) {
+ps_t AsyncFifo::direct_read_ps(std::uint64_t i) {
   if (ext_[kRead].sched) throw std::logic_error("AsyncFifo: read side is attached to a schedule");
   if (static_cast<std::int64_t>(i) <= last_direct_edge_[kRead])
     throw std::logic_error("AsyncFifo: read edges must increase");
@@ -267,6 +267,15 @@ bool AsyncFifo::read_edge(std::uint64_t i, std::uint32_t* data) {
     throw std::logic_error("fifo " + cfg_.name + ": read behind the evaluated writer (causality)");
   last_direct_edge_[kRead] = static_cast<std::int64_t>(i);
   last_direct_ps_[kRead] = t;
+  return t;
+}
+
+void AsyncFifo::read_edge_nonempty(std::uint64_t i, std::uint32_t* data) {
+  accept<kRead>(i, direct_read_ps(i), 0, data);
+}
+
+bool AsyncFifo::read_edge(std::uint64_t i, std::uint32_t* data) {
+  const ps_t t = direct_read_ps(i);
   if (flag_after<kRead>(static_cast<std::int64_t>(i) - 1)) {
     stats_.underflow.add(t);
     return false;

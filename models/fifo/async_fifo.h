@@ -66,6 +66,9 @@ class AsyncFifo {
   // Returns whether the word was taken / delivered; a refused access is counted as loss.
   bool write_edge(std::uint64_t k, std::uint32_t data);
   bool read_edge(std::uint64_t i, std::uint32_t* data);
+  // read_edge for a caller that has just asked rempty_after(i - 1) and found the FIFO not empty
+  // (the burst loop of a write port): the same access, without asking the flag again.
+  void read_edge_nonempty(std::uint64_t i, std::uint32_t* data);
   // Word a FWFT read at edge i would return (the head), valid when not empty.
   std::uint32_t head() const { return mem_[r_total() & dmask_]; }
 
@@ -180,6 +183,7 @@ class AsyncFifo {
     run_attached<A>(t, kNever);
   }
   template <Side S> void accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);  // t = edge(S, k)
+  ps_t direct_read_ps(std::uint64_t i);  // read_edge's checks and bookkeeping; the edge's time
   [[noreturn]] void throw_undeclared(Side s, std::uint64_t horizon, ps_t t_limit) const;
   [[noreturn]] void throw_backwards() const;
   // Called on every accept. A trim (gc_logs) pops only entries older than the newest access

@@ -153,9 +153,11 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
     // CHECK (c) -> PREWRITE (c+1, rinc asserted) -> WRITE cycles e = c+2.. : the word popped at
     // edge e is written to the SRAM in cycle e; continue while not empty (w_stop = rempty).
     std::uint64_t e = c + 2;
+    bool seen_nonempty = false;  // rempty after e - 1 asked by the loop and found clear
     for (;;) {
       std::uint32_t d = 0;
-      if (!f->read_edge(e, &d)) throw std::logic_error("memctrl: popped an empty FIFO on " + port_name(p));
+      if (seen_nonempty) f->read_edge_nonempty(e, &d);
+      else if (!f->read_edge(e, &d)) throw std::logic_error("memctrl: popped an empty FIFO on " + port_name(p));
       frame_base(p);
       const std::uint32_t fr = g.frame();
       mem_->write_word(p, g.next(), d, fr, e);
@@ -163,7 +165,7 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
         hooks_[static_cast<std::size_t>(p)].frame_written(fr, e);
       ++r.words;
       bool cont = r.words < maxw;
-      if (cont && cfg_.policy != Policy::kFixedPriority) cont = !f->rempty_after(static_cast<std::int64_t>(e));
+      if (cont && cfg_.policy != Policy::kFixedPriority) seen_nonempty = cont = !f->rempty_after(static_cast<std::int64_t>(e));
       if (!cont) break;
       ++e;
     }
