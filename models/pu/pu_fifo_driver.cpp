@@ -78,8 +78,6 @@ PuFifoDriver::PuFifoDriver(const Config& cfg, AsyncFifo* left, AsyncFifo* right,
                      out_->last_direct_ps(AsyncFifo::kRead)});
   };
   start_gate_ = [](uint64_t, uint64_t) { return true; };
-  // The Verilated RTL is clocked at every edge regardless (its trace shows them all).
-  idle_edges_are_noops_ = cfg.core == "model";
   in_.rst = true;  // edges 0 and 1 reset the core
 }
 
@@ -129,9 +127,10 @@ void PuFifoDriver::cycle() {
     in_.threshold = uint8_t(fp.threshold);
     start_high_ = true;
     current_ = PuFrameRecord{started_, c, 0, 0, fp.width, fp.height, fp.threshold};
-  } else if (idle_edges_are_noops_ && !in_.rst && !running_) {
-    // Between frames the model core has nothing pending and no start: an edge changes none of
-    // its registers or outputs (PuModelCore::clock), so it is not evaluated at all.
+  } else if (!in_.rst && !running_ && core_->idle_edges_are_noops()) {
+    // Between frames the core has nothing pending and no start: an edge changes none of its
+    // registers or outputs (PuModelCore::clock, stereo_pu.v), so it is not evaluated at all --
+    // unless an RTL trace is open, which shows every edge.
     ++next_edge_;
     return;
   }

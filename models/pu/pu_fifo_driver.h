@@ -101,7 +101,6 @@ class PuFifoDriver {
   uint64_t limit_memo_ = 0;
   PuInputs in_;
   bool running_ = false, start_high_ = false, in_advance_ = false;
-  bool idle_edges_are_noops_ = false;  // the core is PuModelCore: see cycle()
   uint64_t started_ = 0, busy_cycles_ = 0, stall_total_ = 0;
   PuFrameRecord current_;
   std::vector<PuFrameRecord> frames_;

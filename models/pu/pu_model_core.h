@@ -23,6 +23,8 @@ class PuModelCore final : public PuCore {
   void clock() override;
   int arch() const override { return arch_; }
   bool open_trace(const std::string&) override { return false; }  // nothing to trace: no RTL
+  // Not busy and no start: clock() changes no register (the stall count needs stepping or pend).
+  bool idle_edges_are_noops() const override { return true; }
 
  private:
   bool busy() const { return stepping_ || pend_; }

@@ -97,6 +97,17 @@ class PuCoreImpl final : public PuCore {
 
   int arch() const override { return arch_; }
 
+  // stereo_pu.v: every register is written only under rst, init (start & ~busy), en (needs
+  // stepping), push (l_rinc: needs en), or, in the sequencing block, stepping or pend (busy).
+  // So with rst and start low and busy low an edge holds every register, and the outputs are
+  // registers or terms of stepping/pend; only a trace would show the edge.
+  bool idle_edges_are_noops() const override {
+#ifdef STEREOVP_PU_TRACE
+    if (tfp_) return false;
+#endif
+    return true;
+  }
+
   bool open_trace(const std::string& vcd_path) override {
 #ifdef STEREOVP_PU_TRACE
     ctx_->traceEverOn(true);

@@ -61,6 +61,9 @@ class PuCore {
   virtual int arch() const = 0;
   // Opt-in VCD tracing; only when the libraries were built with STEREOVP_PU_TRACE=ON.
   virtual bool open_trace(const std::string& vcd_path) = 0;
+  // True if an edge with rst and start low while the core is not busy changes nothing that can
+  // be observed (registers, outputs, a trace): a driver may then leave such edges out.
+  virtual bool idle_edges_are_noops() const = 0;
 };
 
 // Throws std::invalid_argument for an arch outside 1..5.
