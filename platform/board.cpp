@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 
 #include <systemc>
 
@@ -535,10 +536,29 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     const uint64_t k = ctrl.at_or_after(t + 1);
     return m.limit = k > 4 ? k - 4 : 0;
   };
+  // The PU's horizon moves on at most every controller step, by one edge: its limit
+  // k(h) - 4, k(h) = ctrl.at_or_after(pu.edge(h + 1) + 1), in closed form where that is exact. With a
+  // PU period of whole picoseconds P (edge(h) = phase + h * P) that is a whole number S of
+  // controller cycles (P * hz / 1e12), k(h + 1) = k(h) + S for every h whose edge lies after the
+  // controller's phase, so k(h) = k(0) + h * S (checked against the general form below).
+  const unsigned __int128 pu_period_x_hz = (unsigned __int128)(mem::kPsPerSecond / puclk.hz) * ctrl.hz;
+  const bool pu_linear = mem::kPsPerSecond % puclk.hz == 0 && pu_period_x_hz % mem::kPsPerSecond == 0 &&
+                         pu_edges.edge(1) + 1 > ctrl.phase_ps;
+  const uint64_t pu_k0 = ctrl.at_or_after(pu_edges.edge(1) + 1),
+                 pu_step = pu_linear ? uint64_t(pu_period_x_hz / mem::kPsPerSecond) : 0;
+  auto pu_limit = [&](uint64_t h) -> uint64_t {
+    if (!pu_linear) return limit_from(memo[0], pu_edges, h);
+    const uint64_t k = pu_k0 + h * pu_step;
+    return k > 4 ? k - 4 : 0;
+  };
+  for (uint64_t h = 0; pu_linear && h < 64; ++h) {
+    LimitMemo m;
+    if (pu_limit(h) != limit_from(m, pu_edges, h)) throw std::logic_error("board: PU step limit closed form differs");
+  }
   memctrl.set_step_limit([&]() -> uint64_t {
     if (!pending_dump.empty()) dump();
     pu.advance();
-    uint64_t lim = limit_from(memo[0], pu_edges, pu.next_edge() ? pu.next_edge() - 1 : 0);
+    uint64_t lim = pu_limit(pu.next_edge() ? pu.next_edge() - 1 : 0);
     lim = std::min(lim, limit_from(memo[1], cam_edges[0], cam[0]->horizon_edge()));
     lim = std::min(lim, limit_from(memo[2], cam_edges[1], cam[1]->horizon_edge()));
     lim = std::min(lim, limit_from(memo[3], vga_edges, vgam.scanout().horizon()));
