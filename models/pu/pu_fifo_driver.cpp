@@ -139,14 +139,11 @@ void PuFifoDriver::cycle() {
   in_.o_full = full_at(out_, o_writes_, c, o_reads_seen_);
   in_.l_rdata = in_.l_empty ? 0 : left_->word(l_reads_);
   in_.r_rdata = in_.r_empty ? 0 : right_->word(r_reads_);
-  core_->set_inputs(in_);
-  const PuOutputs o = core_->outputs();
+  const PuOutputs o = core_->step(in_);  // the outputs before the edge; the core has clocked
   if (o.l_rinc) left_side_->log(c, in_.l_rdata, true), ++l_reads_;
   if (o.r_rinc) right_side_->log(c, in_.r_rdata, true), ++r_reads_;
   if (o.o_winc) out_side_->log(c, o.o_wdata, false), ++o_writes_;
   if (o.busy) ++busy_cycles_;
-  const uint32_t frames_before = o.frame_count;
-  core_->clock();
   if (start_high_) {  // the core sampled start at this edge
     in_.start = false;
     start_high_ = false;
@@ -156,7 +153,7 @@ void PuFifoDriver::cycle() {
     // The frame counter only counts at an edge that writes the frame's last word (stereo_pu.v,
     // PuModelCore): no need to look at the outputs after any other edge.
     const PuOutputs after = core_->outputs();
-    if (after.frame_count != frames_before) {
+    if (after.frame_count != o.frame_count) {
       running_ = false;
       current_.done_edge = c;
       current_.stall_cycles = after.stall_count;

@@ -39,7 +39,17 @@ PuOutputs PuModelCore::outputs() const {
   return o;
 }
 
-void PuModelCore::clock() {
+PuOutputs PuModelCore::step(const PuInputs& in) {
+  in_ = in;
+  const PuOutputs o = outputs();
+  edge();
+  return o;
+}
+
+void PuModelCore::clock() { edge(); }
+
+// The rising edge: clock() and, inlined, step().
+[[gnu::always_inline]] inline void PuModelCore::edge() {
   if (in_.rst) {
     stepping_ = pend_ = done_ = false;
     frames_ = stalls_ = 0;

@@ -21,6 +21,7 @@ class PuModelCore final : public PuCore {
   void set_inputs(const PuInputs& in) override { in_ = in; }
   PuOutputs outputs() const override;
   void clock() override;
+  PuOutputs step(const PuInputs& in) override;  // the same, with outputs() and clock() inlined
   int arch() const override { return arch_; }
   bool open_trace(const std::string&) override { return false; }  // nothing to trace: no RTL
   // Not busy and no start: clock() changes no register (the stall count needs stepping or pend).
@@ -29,6 +30,7 @@ class PuModelCore final : public PuCore {
  private:
   bool busy() const { return stepping_ || pend_; }
   bool enable() const;
+  void edge();
   int arch_, window_, range_, r_;
   PuInputs in_;
   // The RTL's registers.

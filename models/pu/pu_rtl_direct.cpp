@@ -95,6 +95,13 @@ class PuCoreImpl final : public PuCore {
     ++ticks_;
   }
 
+  PuOutputs step(const PuInputs& in) override {  // PuCore::step without the virtual calls
+    set_inputs(in);
+    const PuOutputs o = outputs();
+    clock();
+    return o;
+  }
+
   int arch() const override { return arch_; }
 
   // stereo_pu.v: every register is written only under rst, init (start & ~busy), en (needs

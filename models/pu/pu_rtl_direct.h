@@ -58,6 +58,13 @@ class PuCore {
   // One rising clock edge; outputs() then shows the state after it. clk is left low and settled
   // by the next set_inputs() (the falling edge has no logic).
   virtual void clock() = 0;
+  // set_inputs(in), the outputs before the edge, clock(): one call per cycle for a driver.
+  virtual PuOutputs step(const PuInputs& in) {
+    set_inputs(in);
+    const PuOutputs o = outputs();
+    clock();
+    return o;
+  }
   virtual int arch() const = 0;
   // Opt-in VCD tracing; only when the libraries were built with STEREOVP_PU_TRACE=ON.
   virtual bool open_trace(const std::string& vcd_path) = 0;
