@@ -16,8 +16,9 @@ class PuFifoDriver::Side : public mem::SideSchedule {
  public:
   Side(PuFifoDriver& d, const char* name) : d_(d), name_(name) {}
   std::uint64_t next_request(std::uint64_t e) override {
-    if (empty()) d_.advance();
-    if (empty()) return d_.frame_limit_ && d_.started_ >= d_.frame_limit_ && !d_.running_ ? mem::kNever
+    // Accesses simulated ahead (edges >= next_edge_) are not published yet.
+    if (!visible()) d_.advance();
+    if (!visible()) return d_.frame_limit_ && d_.started_ >= d_.frame_limit_ && !d_.running_ ? mem::kNever
                                                                                           : mem::kNotYetKnown;
     if (front().edge < e) throw std::logic_error(std::string("PU driver: ") + name_ + " access went backwards");
     return front().edge;
@@ -52,6 +53,7 @@ class PuFifoDriver::Side : public mem::SideSchedule {
   };
   static constexpr size_t kCompactAt = 1024;
   bool empty() const { return head_ == q_.size(); }
+  bool visible() const { return !empty() && front().edge < d_.publish_edge_; }
   const Access& front() const { return q_[head_]; }
   PuFifoDriver& d_;
   const char* name_;
@@ -117,6 +119,7 @@ uint64_t PuFifoDriver::safe_edge_limit() {
 
 void PuFifoDriver::cycle() {
   const uint64_t c = next_edge_;
+  publish_edge_ = c + 1;  // what this edge logs is visible at once (its frame-end callback may look)
   if (c >= 2) in_.rst = false;
   if (!in_.rst && !running_ && !start_high_ && (frame_limit_ == 0 || started_ < frame_limit_) &&
       start_gate_(c, started_)) {
@@ -131,7 +134,7 @@ void PuFifoDriver::cycle() {
     // Between frames the core has nothing pending and no start: an edge changes none of its
     // registers or outputs (PuModelCore::clock, stereo_pu.v), so it is not evaluated at all --
     // unless an RTL trace is open, which shows every edge.
-    ++next_edge_;
+    sim_edge_ = ++next_edge_;
     return;
   }
   in_.l_empty = empty_at(left_, l_reads_, c, l_writes_seen_);
@@ -147,29 +150,105 @@ void PuFifoDriver::cycle() {
   if (start_high_) {  // the core sampled start at this edge
     in_.start = false;
     start_high_ = false;
-    running_ = true;
+    running_ = sim_running_ = true;
     ++started_;
   } else if (running_ && o.o_winc) {
     // The frame counter only counts at an edge that writes the frame's last word (stereo_pu.v,
     // PuModelCore): no need to look at the outputs after any other edge.
     const PuOutputs after = core_->outputs();
     if (after.frame_count != o.frame_count) {
-      running_ = false;
+      sim_running_ = false;
       current_.done_edge = c;
       current_.stall_cycles = after.stall_count;
-      stall_total_ += after.stall_count;
-      frames_.push_back(current_);
-      if (frame_done_) frame_done_(current_);
+      finish_frame(current_);
     }
   }
-  ++next_edge_;
+  sim_edge_ = ++next_edge_;
+}
+
+void PuFifoDriver::finish_frame(const PuFrameRecord& r) {
+  running_ = false;
+  stall_total_ += r.stall_cycles;
+  frames_.push_back(r);
+  if (frame_done_) frame_done_(r);
+}
+
+// Settled flags for run-ahead: against the controller's accesses made so far (a lower bound of
+// those before t(c-3) once they are final), "not empty" / "not full" can only stay true.
+bool PuFifoDriver::settled_not_empty(AsyncFifo* f, uint64_t reads, uint64_t c, uint64_t& seen) const {
+  if (reads < seen) return true;
+  seen = f->count_before(AsyncFifo::kWrite, edge_.edge(c - 3));
+  return reads < seen;
+}
+
+bool PuFifoDriver::settled_not_full(AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& seen) const {
+  if (writes - seen < f->config().depth) return true;
+  seen = f->count_before(AsyncFifo::kRead, edge_.edge(c - 3));
+  return writes - seen < f->config().depth;
+}
+
+void PuFifoDriver::run_ahead() {
+  // Only inside a frame (a start, a reset or an idle edge asks the board: at the pace), only on
+  // the cores that advance by step() alone, and in batches: the input FIFOs hold at most `depth`
+  // words, so a batch is bounded by about 4 * depth edges anyway.
+  constexpr uint64_t kMaxAhead = 4096;
+  if (ahead_head_ >= 1024) {  // drop the published prefix
+    busy_ahead_.erase(busy_ahead_.begin(), busy_ahead_.begin() + std::ptrdiff_t(ahead_head_));
+    ahead_head_ = 0;
+  }
+  while (sim_running_ && sim_edge_ < next_edge_ + kMaxAhead) {
+    const uint64_t c = sim_edge_;
+    if (c < 3) return;
+    if (!settled_not_empty(left_, l_reads_, c, l_writes_seen_) || !settled_not_empty(right_, r_reads_, c, r_writes_seen_) ||
+        !settled_not_full(out_, o_writes_, c, o_reads_seen_))
+      return;
+    in_.l_empty = in_.r_empty = in_.o_full = false;
+    in_.l_rdata = left_->word(l_reads_);
+    in_.r_rdata = right_->word(r_reads_);
+    const PuOutputs o = core_->step(in_);
+    if (o.l_rinc) left_side_->log(c, in_.l_rdata, true), ++l_reads_;
+    if (o.r_rinc) right_side_->log(c, in_.r_rdata, true), ++r_reads_;
+    if (o.o_winc) out_side_->log(c, o.o_wdata, false), ++o_writes_;
+    busy_ahead_.push_back(o.busy ? 1 : 0);
+    ++edges_ahead_;
+    if (o.o_winc) {
+      const PuOutputs after = core_->outputs();
+      if (after.frame_count != o.frame_count) {
+        sim_running_ = false;
+        done_ahead_ = true;
+        done_record_ = current_;
+        done_record_.done_edge = c;
+        done_record_.stall_cycles = after.stall_count;
+      }
+    }
+    ++sim_edge_;
+  }
+}
+
+void PuFifoDriver::publish_to(uint64_t to) {
+  // Edge by edge as cycle() would have made them: an edge's accesses and busy cycle become
+  // visible, then (at the frame's last edge, with next_edge_ still on it) the frame's end.
+  for (; next_edge_ < to; ++next_edge_) {
+    busy_cycles_ += busy_ahead_[ahead_head_++];
+    publish_edge_ = next_edge_ + 1;
+    if (done_ahead_ && done_record_.done_edge == next_edge_) {
+      done_ahead_ = false;
+      finish_frame(done_record_);
+    }
+  }
 }
 
 uint64_t PuFifoDriver::advance() {
   if (in_advance_) return next_edge_;  // a FIFO asked from inside this driver's own cycle
   in_advance_ = true;
   const uint64_t limit = safe_edge_limit();
-  while (next_edge_ < limit) cycle();
+  while (next_edge_ < limit) {
+    if (sim_edge_ > next_edge_) publish_to(std::min(limit, sim_edge_));
+    else cycle();
+  }
+  // Refill the run-ahead buffer once it runs low (hysteresis keeps the batches long).
+  constexpr uint64_t kLowWater = 16;
+  if (cfg_.run_ahead && sim_running_ && sim_edge_ < next_edge_ + kLowWater) run_ahead();
   in_advance_ = false;
   return next_edge_;
 }

@@ -9,7 +9,17 @@
 // controller side's accesses counted before t(c-3), its own accesses counted exactly), feeds the
 // FWFT head word, and logs the core's rinc/winc; the FIFO then accepts exactly those accesses.
 // It only simulates a PU edge c once every controller access that can influence it -- those
-// before t(c-3) -- is final, so it never has to undo anything.
+// before t(c-3) -- is final, or once the flags it sees there are already settled by the accesses
+// made so far, so it never has to undo anything.
+//
+// Run-ahead: inside a frame the controller's accesses only ever add words to an input FIFO and
+// free slots in the output FIFO, so "not empty" / "not full" found against the accesses made so
+// far stays true whatever the controller does later. While every flag an edge needs is settled
+// that way, the core is clocked ahead of the controller in batches (one switch between the core's
+// and the controller's code per batch instead of per cycle). What it computes ahead is *published*
+// only at the controller's pace -- its FIFO accesses, busy cycles and the frame's end become
+// visible exactly when the cycle-by-cycle driver would have produced them -- so every FIFO, the
+// controller and the board see the same sequence of events as without run-ahead.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -35,6 +45,7 @@ class PuFifoDriver {
     std::string core = "model";  // "rtl" | "model"
     mem::Clock clk = mem::Clock::mhz(10.0);
     int width = 640, height = 480, threshold = 10;
+    bool run_ahead = true;  // off: every edge at the controller's pace (the reference behaviour)
   };
   // The three FIFOs must have the PU clock on the PU's side; the driver attaches itself.
   PuFifoDriver(const Config& cfg, mem::AsyncFifo* left, mem::AsyncFifo* right, mem::AsyncFifo* out);
@@ -71,6 +82,7 @@ class PuFifoDriver {
   uint64_t frames_done() const { return frames_.size(); }
   const std::vector<PuFrameRecord>& frames() const { return frames_; }
   uint64_t busy_cycles() const { return busy_cycles_; }
+  uint64_t edges_run_ahead() const { return edges_ahead_; }  // core edges simulated ahead of the pace
   uint64_t stall_cycles() const { return stall_total_; }
   const Config& config() const { return cfg_; }
   PuCore& core() { return *core_; }
@@ -81,6 +93,12 @@ class PuFifoDriver {
   uint64_t safe_edge_limit();  // first edge that may not be simulated yet
   bool empty_at(mem::AsyncFifo* f, uint64_t reads, uint64_t c, uint64_t& seen) const;
   bool full_at(mem::AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& seen) const;
+  // Run-ahead (see the header comment): simulate edges sim_edge_.. while their flags are settled.
+  void run_ahead();
+  bool settled_not_empty(mem::AsyncFifo* f, uint64_t reads, uint64_t c, uint64_t& seen) const;
+  bool settled_not_full(mem::AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& seen) const;
+  void publish_to(uint64_t to);  // makes simulated edges < to visible (to <= sim_edge_)
+  void finish_frame(const PuFrameRecord& r);
 
   Config cfg_;
   mem::EdgeCalc edge_;  // cfg_.clk (fixed)
@@ -92,7 +110,18 @@ class PuFifoDriver {
   std::function<void(const PuFrameRecord&)> frame_done_;
   std::function<FrameParams(uint64_t, uint64_t)> frame_params_;
   uint64_t frame_limit_ = 0;
-  uint64_t next_edge_ = 0;
+  uint64_t next_edge_ = 0;  // published: edges < next_edge_ are visible to the FIFOs and the board
+  // Simulated ahead: edges [next_edge_, sim_edge_) are computed, not yet published; their busy
+  // flags (busy_ahead_[ahead_head_] is edge next_edge_'s) and, if the frame ended among them,
+  // its record. sim_running_ is the frame state at sim_edge_, running_ the published one.
+  uint64_t sim_edge_ = 0;
+  uint64_t publish_edge_ = 0;  // accesses at edges < publish_edge_ are visible (next_edge_, or + 1 inside an edge)
+  bool sim_running_ = false;
+  std::vector<uint8_t> busy_ahead_;
+  size_t ahead_head_ = 0;
+  bool done_ahead_ = false;
+  uint64_t edges_ahead_ = 0;
+  PuFrameRecord done_record_;
   uint64_t l_reads_ = 0, r_reads_ = 0, o_writes_ = 0;
   // The controller side's counts as last looked up (empty_at/full_at): a lower bound of the current.
   uint64_t l_writes_seen_ = 0, r_writes_seen_ = 0, o_reads_seen_ = 0;

@@ -20,10 +20,12 @@ struct PuRun {
   std::vector<uint64_t> out_edges;  // controller edges at which disparity words were taken
   std::vector<pu::PuFrameRecord> frames;
   uint64_t fifo_losses = 0;  // overflows + underflows on the three FIFOs
+  std::vector<uint64_t> in_edges;  // controller edges at which input words were taken (the PU's reads decide)
+  uint64_t busy_cycles = 0, edges_run_ahead = 0;
 };
 
 PuRun run(const std::string& core, int arch, const stereovp::testing::GrayPair& p, int frames, double gap,
-        uint32_t seed, double ctrl_mhz = 50.0) {
+        uint32_t seed, double ctrl_mhz = 50.0, bool run_ahead = true) {
   const mem::Clock cc = mem::Clock::mhz(ctrl_mhz), pc = mem::Clock::mhz(10.0, 3333);
   AsyncFifo left({"pu_left", 32, 32, cc, pc}), right({"pu_right", 32, 32, cc, pc}), out({"pu_out", 32, 32, pc, cc});
   pu::PuFifoDriver::Config cfg;
@@ -32,6 +34,7 @@ PuRun run(const std::string& core, int arch, const stereovp::testing::GrayPair& 
   cfg.clk = pc;
   cfg.width = p.width;
   cfg.height = p.height;
+  cfg.run_ahead = run_ahead;
   pu::PuFifoDriver drv(cfg, &left, &right, &out);
   uint64_t k = 0;
   drv.set_controller_final([&] { return cc.edge(k); });
@@ -43,16 +46,19 @@ PuRun run(const std::string& core, int arch, const stereovp::testing::GrayPair& 
   std::bernoulli_distribution skip(gap);
   size_t li = 0, ri = 0;
   PuRun res;
+  // The stand-in asks the flags once per cycle like the controller; the driver is advanced as the
+  // board's step hook does, before every decision.
   const size_t want_out = size_t(frames) * size_t((p.width + 3) / 4) * size_t(p.height);
   for (; k < 100000000 && res.out_words.size() < want_out; ++k) {
     // One access per controller cycle, cycling over the three ports, with random idle cycles.
     if (skip(rng)) continue;
+    if (k % 7 == 0) drv.advance();
     switch (k % 3) {
       case 0:
-        if (!left.wfull_after(int64_t(k) - 1)) left.write_edge(k, lw[li++ % lw.size()]);
+        if (!left.wfull_after(int64_t(k) - 1)) left.write_edge(k, lw[li++ % lw.size()]), res.in_edges.push_back(k);
         break;
       case 1:
-        if (!right.wfull_after(int64_t(k) - 1)) right.write_edge(k, rw[ri++ % rw.size()]);
+        if (!right.wfull_after(int64_t(k) - 1)) right.write_edge(k, rw[ri++ % rw.size()]), res.in_edges.push_back(k);
         break;
       default: {
         uint32_t w;
@@ -65,6 +71,8 @@ PuRun run(const std::string& core, int arch, const stereovp::testing::GrayPair& 
   }
   drv.advance();
   res.frames = drv.frames();
+  res.busy_cycles = drv.busy_cycles();
+  res.edges_run_ahead = drv.edges_run_ahead();
   res.fifo_losses = left.stats().overflow.count + left.stats().underflow.count + right.stats().overflow.count +
                     right.stats().underflow.count + out.stats().overflow.count +
                     out.stats().underflow.count;
@@ -98,6 +106,34 @@ TEST(PuFifoDriver, ImagesEqualGoldenAndCoresAgree) {
         ASSERT_EQ(got.at<uint8_t>(y, x), want[size_t(y * p.width + x)]) << "arch " << arch << " " << x << "," << y;
     EXPECT_EQ(m.fifo_losses, 0u);  // no FIFO loss: the PU holds, the stand-in respects the flags
   }
+}
+
+// Run-ahead (the core clocked ahead of the controller while its flags are settled, published at
+// the pace) against the driver that clocks every edge at the controller's pace: the same FIFO
+// accesses at the same edges on all three FIFOs, the same frames, stalls and busy cycles.
+TEST(PuFifoDriver, RunAheadEqualsThePacedDriver) {
+  std::mt19937 rng(11);
+  for (int arch : {1, 5})
+    for (const char* core : {"model", "rtl"})
+      for (double gap : {0.0, 0.3, 0.7}) {
+        const auto p = stereovp::testing::random_pair(rng, 53, 17, 40, false);
+        const PuRun ahead = run(core, arch, p, 3, gap, 21, 50.0, true);
+        const PuRun paced = run(core, arch, p, 3, gap, 21, 50.0, false);
+        const std::string what = std::string(core) + " arch " + std::to_string(arch) + " gap " + std::to_string(gap);
+        EXPECT_GT(ahead.edges_run_ahead, 0u) << what << ": nothing was run ahead, the test proves nothing";
+        EXPECT_EQ(paced.edges_run_ahead, 0u) << what;
+        EXPECT_EQ(ahead.in_edges, paced.in_edges) << what;
+        EXPECT_EQ(ahead.out_edges, paced.out_edges) << what;
+        EXPECT_EQ(ahead.out_words, paced.out_words) << what;
+        EXPECT_EQ(ahead.busy_cycles, paced.busy_cycles) << what;
+        ASSERT_EQ(ahead.frames.size(), paced.frames.size()) << what;
+        for (size_t f = 0; f < ahead.frames.size(); ++f) {
+          EXPECT_EQ(ahead.frames[f].start_edge, paced.frames[f].start_edge) << what;
+          EXPECT_EQ(ahead.frames[f].done_edge, paced.frames[f].done_edge) << what;
+          EXPECT_EQ(ahead.frames[f].stall_cycles, paced.frames[f].stall_cycles) << what;
+        }
+        EXPECT_EQ(ahead.fifo_losses, 0u) << what;
+      }
 }
 
 TEST(PuFifoDriver, OnePixelPerClockWhenFed) {
