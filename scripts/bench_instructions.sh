@@ -3,7 +3,8 @@
 # `stereovp run` (callgrind, the marginal cost: runs of 1 and 1+N frames, so process start,
 # scene generation and the cameras' first frames cancel out) and of the bare Verilated loop
 # (`stereovp match --impl rtl`, its run_frame). Wall-clock figures on a shared or virtual machine
-# swing by tens of percent; these repeat to the instruction. They say nothing about cache
+# swing by tens of percent; these repeat to about 0.01 % (the PNG thread's scheduling). Frames
+# differ a little (monitor frames per PU frame), so N > 1 averages. They say nothing about cache
 # behaviour (see docs/platform.md, "Speed"). Slow: valgrind runs ~50x slower than native.
 # Usage: scripts/bench_instructions.sh [ARCH [CORE [N]]]   (defaults 5 model 1; BIN= another build)
 # Needs valgrind (apt-get install valgrind).

@@ -14,7 +14,7 @@ sc_core::sc_time ps(ps_t v) { return sc_core::sc_time(static_cast<double>(v), sc
 }  // namespace
 
 FirmwareRunner::FirmwareRunner(sc_core::sc_module_name name, Entry entry, const Config& cfg, irq::IrqController& irq)
-    : sc_module(name), socket("socket"), entry_(entry), cfg_(cfg), irq_(irq) {
+    : sc_module(name), socket("socket"), entry_(entry), cfg_(cfg), irq_(irq), wd_on_(cfg.watchdog_s > 0) {
   tlm_utils::tlm_quantumkeeper::set_global_quantum(cfg_.quantum);
   qk_.reset();
   SC_HAS_PROCESS(FirmwareRunner);
@@ -33,35 +33,34 @@ void FirmwareRunner::stop_watchdog() {
   watchdog_.join();
 }
 
+void FirmwareRunner::hal_enter() {
+  if (!wd_on_) return;
+  std::lock_guard<std::mutex> lk(wd_mutex_);
+  if (wd_depth_++ == 0) wd_code_ += WdClock::now() - wd_left_;
+}
+
+void FirmwareRunner::hal_leave(bool progress) {
+  if (!wd_on_) return;
+  std::lock_guard<std::mutex> lk(wd_mutex_);
+  if (progress) wd_code_ = WdClock::duration::zero();
+  if (--wd_depth_ == 0) wd_left_ = WdClock::now();
+}
+
 void FirmwareRunner::watchdog_loop() {
-  using clock = std::chrono::steady_clock;
-  const auto limit = std::chrono::duration<double>(cfg_.watchdog_s);
-  const auto poll = std::min<clock::duration>(std::chrono::duration_cast<clock::duration>(limit / 4),
-                                              std::chrono::milliseconds(250));
-  std::uint64_t progress = hal_progress_.load(std::memory_order_relaxed);
-  std::uint64_t entries = hal_entries_.load(std::memory_order_relaxed);
-  auto since = clock::now();  // no progress since then
+  const auto limit = std::chrono::duration_cast<WdClock::duration>(std::chrono::duration<double>(cfg_.watchdog_s));
+  const auto poll = std::min<WdClock::duration>(limit / 4, std::chrono::milliseconds(250));
   std::unique_lock<std::mutex> lk(wd_mutex_);
   while (!wd_cv_.wait_for(lk, poll, [this] { return wd_stop_; })) {
-    const std::uint64_t p = hal_progress_.load(std::memory_order_relaxed);
-    const std::uint64_t e = hal_entries_.load(std::memory_order_relaxed);
-    const bool in_hal = hal_depth_.load(std::memory_order_relaxed) != 0;
-    const auto now = clock::now();
-    // Progress, or one HAL call still running since the last look (the simulation working
-    // inside hal_wait_irq, say). A loop of calls that move no time on enters new ones.
-    const bool same_call = in_hal && e == entries;
-    entries = e;
-    if (p != progress || same_call) {
-      progress = p;
-      since = now;
-      continue;
-    }
-    if (now - since < limit) continue;
+    // Firmware code since the last progress; a HAL call still running (the rest of the board
+    // simulating inside hal_wait_irq, say) adds nothing.
+    const WdClock::duration code = wd_code_ + (wd_depth_ == 0 ? WdClock::now() - wd_left_ : WdClock::duration::zero());
+    if (code < limit) continue;
     // The simulation thread is stuck in host code and cannot be unwound: report and leave.
     std::fprintf(stderr,
-                 "stereovp: error: firmware %s made no HAL call for %.1f s of wall time (a loop that never "
-                 "reads a register, waits or delays?); stopped (firmware.watchdog_s = %g)\n",
-                 cfg_.program.c_str(), std::chrono::duration<double>(now - since).count(), cfg_.watchdog_s);
+                 "stereovp: error: firmware %s ran %.1f s of wall time in its own code without a HAL call "
+                 "that moves its time on (a loop that never reads a register, waits or delays?); stopped "
+                 "(firmware.watchdog_s = %g)\n",
+                 cfg_.program.c_str(), std::chrono::duration<double>(code).count(), cfg_.watchdog_s);
     std::fflush(stderr);
     std::_Exit(kWatchdogExitStatus);
   }
@@ -87,11 +86,33 @@ ps_t FirmwareRunner::horizon() const {
 void FirmwareRunner::run() {
   g_current = this;
   log(1, "firmware " + cfg_.program + " starts");
-  if (cfg_.watchdog_s > 0 && !watchdog_.joinable()) watchdog_ = std::thread([this] { watchdog_loop(); });
-  hal_depth_.fetch_sub(1, std::memory_order_relaxed);
-  exit_code_ = entry_();
-  hal_depth_.fetch_add(1, std::memory_order_relaxed);
-  stop_watchdog();
+  {
+    // Firmware code runs from here until entry_ returns or throws (a model error under a HAL
+    // call): the watchdog watches exactly that span.
+    struct FirmwareCode {
+      FirmwareRunner& r;
+      explicit FirmwareCode(FirmwareRunner& runner) : r(runner) {
+        if (!r.wd_on_) return;
+        {
+          std::lock_guard<std::mutex> lk(r.wd_mutex_);
+          r.wd_depth_ = 0;
+          r.wd_left_ = WdClock::now();
+          r.wd_code_ = WdClock::duration::zero();
+        }
+        FirmwareRunner* runner_ptr = &r;  // not this: the firmware's stack may never unwind
+        r.watchdog_ = std::thread([runner_ptr] { runner_ptr->watchdog_loop(); });
+      }
+      ~FirmwareCode() {
+        if (!r.wd_on_) return;
+        {
+          std::lock_guard<std::mutex> lk(r.wd_mutex_);
+          r.wd_depth_ = 1;
+        }
+        r.stop_watchdog();
+      }
+    } code(*this);
+    exit_code_ = entry_();
+  }
   sync();
   finish_ps_ = now_ps();
   finished_ = true;

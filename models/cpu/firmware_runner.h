@@ -15,7 +15,7 @@
 // The other direction: horizon() is the earliest time at which the firmware may access the bus
 // next. Models whose decisions depend on registers (the memory controller) never decide beyond
 // it, so a firmware write is never "in the past" of a decision already taken (docs/firmware.md).
-#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -83,20 +83,17 @@ class FirmwareRunner : public sc_core::sc_module {
   void watchdog_loop();
   void stop_watchdog();
   // Marks the span of a HAL call (nested ones too: log() from run()); the watchdog counts only
-  // time at depth 0, i.e. in firmware code. Only a call after which the firmware's time has moved
-  // on counts as progress: a loop of hal_time_us(), hal_log() or hal_delay_us(0) never ends either.
+  // wall time at depth 0, i.e. in firmware code. Only a call after which the firmware's time has
+  // moved on counts as progress: a loop of hal_time_us(), hal_log() or hal_delay_us(0) never ends
+  // either.
   struct HalCall {
-    explicit HalCall(FirmwareRunner& r) : r_(r), start_ps_(r.local_ps()) {
-      r_.hal_depth_.fetch_add(1, std::memory_order_relaxed);
-      r_.hal_entries_.fetch_add(1, std::memory_order_relaxed);
-    }
-    ~HalCall() {
-      if (r_.local_ps() != start_ps_) r_.hal_progress_.fetch_add(1, std::memory_order_relaxed);
-      r_.hal_depth_.fetch_sub(1, std::memory_order_relaxed);
-    }
+    explicit HalCall(FirmwareRunner& r) : r_(r), start_ps_(r.local_ps()) { r_.hal_enter(); }
+    ~HalCall() { r_.hal_leave(r_.local_ps() != start_ps_); }
     FirmwareRunner& r_;
     ps_t start_ps_;
   };
+  void hal_enter();
+  void hal_leave(bool progress);
 
   int transport(tlm::tlm_command cmd, std::uint32_t addr, std::uint32_t* data);
   void sync();
@@ -114,10 +111,14 @@ class FirmwareRunner : public sc_core::sc_module {
   int exit_code_ = -1;
   ps_t finish_ps_ = 0;
   Stats stats_;
-  // Watchdog thread state (the only data shared with the simulation thread).
-  std::atomic<int> hal_depth_{1};  // 0 only while firmware code runs (1 before it starts and after it returns)
-  std::atomic<std::uint64_t> hal_progress_{0};  // HAL calls after which the firmware's time had moved on
-  std::atomic<std::uint64_t> hal_entries_{0};   // HAL calls entered
+  // Watchdog state, shared with its thread under wd_mutex_: wall time spent in firmware code since
+  // the last HAL call that made progress (wd_code_, complete up to wd_left_; while wd_depth_ == 0
+  // the stretch since wd_left_ adds to it). wd_depth_ is 0 only while firmware code runs.
+  using WdClock = std::chrono::steady_clock;
+  const bool wd_on_;
+  int wd_depth_ = 1;
+  WdClock::time_point wd_left_{};
+  WdClock::duration wd_code_{};
   std::mutex wd_mutex_;
   std::condition_variable wd_cv_;
   bool wd_stop_ = false;

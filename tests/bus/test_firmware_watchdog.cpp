@@ -56,6 +56,14 @@ int slow_but_calling() {
   return 7;
 }
 
+int compute_then_wait_while_the_board_works() {
+  // Firmware code just under the limit, then one long HAL call: the two never add up.
+  hal_delay_us(5);
+  busy_wall(0.42);
+  hal_wait_irq(1u, 100);
+  return 7;
+}
+
 int wait_while_the_board_works() {
   // One HAL call during which the rest of the simulation takes 1.2 s of wall time.
   hal_wait_irq(1u, 100);
@@ -92,12 +100,12 @@ bool run_firmware(cpu::FirmwareRunner::Entry entry, double watchdog_s, int expec
 
 TEST(FirmwareWatchdog, LoopWithoutHalCallsExitsWithStatus5) {
   EXPECT_EXIT(run_firmware(spin_without_hal, 0.5, 0), ::testing::ExitedWithCode(5),
-              "firmware watchdog_test made no HAL call for [0-9.]+ s of wall time");
+              "firmware watchdog_test ran [0-9.]+ s of wall time in its own code without a HAL call");
 }
 
 TEST(FirmwareWatchdog, HalCallsThatDoNotMoveTimeDoNotCount) {
   EXPECT_EXIT(run_firmware(spin_on_time_and_log, 0.5, 0), ::testing::ExitedWithCode(5),
-              "made no HAL call for");
+              "without a HAL call that moves its time on");
 }
 
 TEST(FirmwareWatchdog, LongComputationWithHalCallsIsNotStopped) {
@@ -106,6 +114,11 @@ TEST(FirmwareWatchdog, LongComputationWithHalCallsIsNotStopped) {
 
 TEST(FirmwareWatchdog, LongHalCallIsNotStopped) {
   EXPECT_EXIT(std::_Exit(run_firmware(wait_while_the_board_works, 0.5, 7, true) ? 0 : 1),
+              ::testing::ExitedWithCode(0), "");
+}
+
+TEST(FirmwareWatchdog, CodeBeforeALongHalCallDoesNotAddUp) {
+  EXPECT_EXIT(std::_Exit(run_firmware(compute_then_wait_while_the_board_works, 0.5, 7, true) ? 0 : 1),
               ::testing::ExitedWithCode(0), "");
 }
 

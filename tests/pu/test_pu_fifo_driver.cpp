@@ -4,6 +4,7 @@
 // access sequences, and with inputs always available a frame takes W*H + latency cycles.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 #include "golden/matcher.h"
@@ -22,10 +23,15 @@ struct PuRun {
   uint64_t fifo_losses = 0;  // overflows + underflows on the three FIFOs
   std::vector<uint64_t> in_edges;  // controller edges at which input words were taken (the PU's reads decide)
   uint64_t busy_cycles = 0, edges_run_ahead = 0;
+  // What the board sees, after every advance() of the stand-in: (k, next_edge, frames_done,
+  // busy_cycles, running); and at every frame-end callback: (next_edge, requests the three FIFOs
+  // have evaluated).
+  std::vector<std::array<uint64_t, 5>> trace;
+  std::vector<std::array<uint64_t, 4>> done_calls;
 };
 
 PuRun run(const std::string& core, int arch, const stereovp::testing::GrayPair& p, int frames, double gap,
-        uint32_t seed, double ctrl_mhz = 50.0, bool run_ahead = true) {
+        uint32_t seed, double ctrl_mhz = 50.0, bool run_ahead = true, double out_skip = 0.0) {
   const mem::Clock cc = mem::Clock::mhz(ctrl_mhz), pc = mem::Clock::mhz(10.0, 3333);
   AsyncFifo left({"pu_left", 32, 32, cc, pc}), right({"pu_right", 32, 32, cc, pc}), out({"pu_out", 32, 32, pc, cc});
   pu::PuFifoDriver::Config cfg;
@@ -39,20 +45,28 @@ PuRun run(const std::string& core, int arch, const stereovp::testing::GrayPair& 
   uint64_t k = 0;
   drv.set_controller_final([&] { return cc.edge(k); });
   drv.set_frame_limit(uint64_t(frames));
+  PuRun res;
+  drv.on_frame_done([&](const pu::PuFrameRecord&) {
+    res.done_calls.push_back({drv.next_edge(), left.attached_requests(AsyncFifo::kRead),
+                              right.attached_requests(AsyncFifo::kRead), out.attached_requests(AsyncFifo::kWrite)});
+  });
   const cv::Mat l(p.height, p.width, CV_8UC1, const_cast<uint8_t*>(p.left.data()));
   const cv::Mat r(p.height, p.width, CV_8UC1, const_cast<uint8_t*>(p.right.data()));
   const auto lw = pu::pack_words(l), rw = pu::pack_words(r);
   std::mt19937 rng(seed);
   std::bernoulli_distribution skip(gap);
+  std::bernoulli_distribution skip_out(out_skip);
   size_t li = 0, ri = 0;
-  PuRun res;
   // The stand-in asks the flags once per cycle like the controller; the driver is advanced as the
   // board's step hook does, before every decision.
   const size_t want_out = size_t(frames) * size_t((p.width + 3) / 4) * size_t(p.height);
   for (; k < 100000000 && res.out_words.size() < want_out; ++k) {
     // One access per controller cycle, cycling over the three ports, with random idle cycles.
     if (skip(rng)) continue;
-    if (k % 7 == 0) drv.advance();
+    if (k % 7 == 0) {
+      drv.advance();
+      res.trace.push_back({k, drv.next_edge(), drv.frames_done(), drv.busy_cycles(), drv.running() ? 1u : 0u});
+    }
     switch (k % 3) {
       case 0:
         if (!left.wfull_after(int64_t(k) - 1)) left.write_edge(k, lw[li++ % lw.size()]), res.in_edges.push_back(k);
@@ -62,6 +76,7 @@ PuRun run(const std::string& core, int arch, const stereovp::testing::GrayPair& 
         break;
       default: {
         uint32_t w;
+        if (skip_out(rng)) break;
         if (!out.rempty_after(int64_t(k) - 1) && out.read_edge(k, &w)) {
           res.out_words.push_back(w);
           res.out_edges.push_back(k);
@@ -113,13 +128,21 @@ TEST(PuFifoDriver, ImagesEqualGoldenAndCoresAgree) {
 // accesses at the same edges on all three FIFOs, the same frames, stalls and busy cycles.
 TEST(PuFifoDriver, RunAheadEqualsThePacedDriver) {
   std::mt19937 rng(11);
+  // Fed, starved inputs (sparse or slow controller), and a slowly drained output FIFO.
+  struct Feed {
+    double gap, ctrl_mhz, out_skip;
+  };
+  const Feed feeds[] = {{0.0, 50, 0}, {0.3, 50, 0}, {0.7, 50, 0}, {0.95, 50, 0}, {0.85, 12, 0}, {0.0, 50, 0.9}};
   for (int arch : {1, 5})
     for (const char* core : {"model", "rtl"})
-      for (double gap : {0.0, 0.3, 0.7}) {
+      for (const Feed& fd : feeds) {
         const auto p = stereovp::testing::random_pair(rng, 53, 17, 40, false);
-        const PuRun ahead = run(core, arch, p, 3, gap, 21, 50.0, true);
-        const PuRun paced = run(core, arch, p, 3, gap, 21, 50.0, false);
-        const std::string what = std::string(core) + " arch " + std::to_string(arch) + " gap " + std::to_string(gap);
+        const PuRun ahead = run(core, arch, p, 3, fd.gap, 21, fd.ctrl_mhz, true, fd.out_skip);
+        const PuRun paced = run(core, arch, p, 3, fd.gap, 21, fd.ctrl_mhz, false, fd.out_skip);
+        const std::string what = std::string(core) + " arch " + std::to_string(arch) + " gap " + std::to_string(fd.gap) +
+                                 " ctrl " + std::to_string(fd.ctrl_mhz) + " out_skip " + std::to_string(fd.out_skip);
+        EXPECT_EQ(ahead.trace, paced.trace) << what << ": the board saw a different published state";
+        EXPECT_EQ(ahead.done_calls, paced.done_calls) << what << ": frame end announced at another point";
         EXPECT_GT(ahead.edges_run_ahead, 0u) << what << ": nothing was run ahead, the test proves nothing";
         EXPECT_EQ(paced.edges_run_ahead, 0u) << what;
         EXPECT_EQ(ahead.in_edges, paced.in_edges) << what;
