@@ -197,7 +197,8 @@ SC_MODULE(Supervisor) {
   std::function<void()> report;
   sc_core::sc_time period = sc_core::sc_time(200, sc_core::SC_US);
   SC_CTOR(Supervisor) { SC_THREAD(run); }
-  void run() {
+  void run() { run_keeping_input_errors([this] { run_body(); }); }
+  void run_body() {
     for (;;) {
       wait(period);
       if (report) report();

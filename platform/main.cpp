@@ -55,6 +55,16 @@ extern "C" int sc_main(int argc, char* argv[]) {
     std::fprintf(stderr, "stereovp: error: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
+    // Bad input found inside a SystemC process arrives wrapped in an sc_report: report the
+    // InputError itself (golden/errors.h).
+    if (const std::exception_ptr kept = stereovp::kept_input_error()) {
+      try {
+        std::rethrow_exception(kept);
+      } catch (const stereovp::InputError& ie) {
+        std::fprintf(stderr, "stereovp: error: %s\n", ie.what());
+        return kExitBadInput;
+      }
+    }
     std::fprintf(stderr, "stereovp: internal error: %s\n", e.what());
     return kExitInternal;
   }

@@ -57,6 +57,10 @@ const CameraStats& CameraModule::stats() {
 }
 
 void CameraModule::run() {
+  run_keeping_input_errors([this] { run_body(); });
+}
+
+void CameraModule::run_body() {
   if (!fifo_) throw std::logic_error(std::string(name()) + ": not attached to a FIFO");
   auto wait_until = [&](mem::ps_t t) {
     const mem::ps_t now = now_ps();

@@ -67,7 +67,8 @@ class CameraModule : public sc_core::sc_module {
   const D5mGeometry& geometry() const { return sensor_.frame_geometry(); }
 
  private:
-  void run();
+  void run();  // the SC_THREAD: run_body() keeping an InputError (golden/errors.h)
+  void run_body();
   void collect_outcomes();
   mem::ps_t now_ps() const;
 

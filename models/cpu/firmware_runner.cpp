@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "golden/errors.h"
 namespace stereovp::cpu {
 
 namespace {
@@ -84,6 +85,10 @@ ps_t FirmwareRunner::horizon() const {
 }
 
 void FirmwareRunner::run() {
+  run_keeping_input_errors([this] { run_body(); });
+}
+
+void FirmwareRunner::run_body() {
   g_current = this;
   log(1, "firmware " + cfg_.program + " starts");
   {

@@ -79,7 +79,8 @@ class FirmwareRunner : public sc_core::sc_module {
   void log(int level, const std::string& msg);
 
  private:
-  void run();
+  void run();  // the SC_THREAD: run_body() keeping an InputError (golden/errors.h)
+  void run_body();
   void watchdog_loop();
   void stop_watchdog();
   // Marks the span of a HAL call (nested ones too: log() from run()); the watchdog counts only

@@ -1,5 +1,6 @@
 #include "memctrl/memctrl.h"
 
+#include "golden/errors.h"
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
@@ -14,6 +15,10 @@ MemCtrl::MemCtrl(sc_core::sc_module_name name, const CtrlConfig& cfg, const std:
 }
 
 void MemCtrl::thread() {
+  run_keeping_input_errors([this] { thread_body(); });
+}
+
+void MemCtrl::thread_body() {
   const Clock& clk = engine_.config().clk;
   // SystemC time moves only while this thread waits: read it again after each wait().
   auto time_now = [] { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); };  // SC_PS resolution

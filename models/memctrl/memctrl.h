@@ -48,7 +48,8 @@ class MemCtrl : public sc_core::sc_module {
 
  private:
   SC_HAS_PROCESS(MemCtrl);
-  void thread();
+  void thread();  // the SC_THREAD: thread_body() keeping an InputError (golden/errors.h)
+  void thread_body();
 
   class TlmBackend : public MemBackend {
    public:

@@ -1,5 +1,6 @@
 #include "pu/pu_module.h"
 
+#include "golden/errors.h"
 namespace stereovp::pu {
 
 PuModule::PuModule(sc_core::sc_module_name name, const PuFifoDriver::Config& cfg, mem::AsyncFifo* left,
@@ -17,6 +18,10 @@ PuModule::PuModule(sc_core::sc_module_name name, const PuFifoDriver::Config& cfg
 }
 
 void PuModule::run() {
+  run_keeping_input_errors([this] { run_body(); });
+}
+
+void PuModule::run_body() {
   for (;;) {
     wait(period_);
     driver_.advance();

@@ -27,7 +27,8 @@ class PuModule : public sc_core::sc_module {
   void on_frame_done(std::function<void(const PuFrameRecord&)> f) { observer_ = std::move(f); }
 
  private:
-  void run();
+  void run();  // the SC_THREAD: run_body() keeping an InputError (golden/errors.h)
+  void run_body();
   PuFifoDriver driver_;
   sc_core::sc_time period_;
   sc_core::sc_event frame_done_;

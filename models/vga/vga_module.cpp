@@ -39,6 +39,10 @@ ps_t VgaModule::now_ps() const {
 }
 
 void VgaModule::run() {
+  run_keeping_input_errors([this] { run_body(); });
+}
+
+void VgaModule::run_body() {
   const VgaTiming& t = scanout_.timing();
   const mem::Clock& clk = t.clock();
   const std::uint64_t s = t.config().start_edge;

@@ -51,7 +51,8 @@ class VgaModule : public sc_core::sc_module {
   std::uint64_t frames_signalled() const { return signalled_; }
 
  private:
-  void run();
+  void run();  // the SC_THREAD: run_body() keeping an InputError (golden/errors.h)
+  void run_body();
   ps_t now_ps() const;
 
   VgaModuleConfig cfg_;

@@ -244,6 +244,19 @@ TEST(Run, BadInputs) {
   fs::remove_all(out);
 }
 
+// Bad output found while the board runs (inside a SystemC process): still a clear input error
+// with exit status 2, not SystemC's "internal error".
+TEST(Run, OutputErrorDuringTheRunIsBadInput) {
+  const fs::path out = scratch("bad_output");
+  fs::create_directories(out / "o" / "vga_0002.png");  // the third monitor frame's file is a directory
+  const auto r = run_command(bin() + " run --quiet --frames 2 --out " + (out / "o").string(), out);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("stereovp: error:", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("vga_0002.png"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  fs::remove_all(out);
+}
+
 TEST(Run, ConfigFileAndResolvedConfigWritten) {
   const fs::path out = scratch("cfg");
   std::ofstream(out / "c.json") << R"({"frames": 1, "pu": {"arch": 2, "threshold": 20}, "input": {"scene_width": 320, "scene_height": 240}})";
