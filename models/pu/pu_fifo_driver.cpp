@@ -117,6 +117,28 @@ uint64_t PuFifoDriver::safe_edge_limit() {
   return limit_memo_ = k + 3;
 }
 
+// Inlined into both callers: one call per PU cycle is measurable in the model-core run.
+[[gnu::always_inline]] inline PuFifoDriver::EdgeResult PuFifoDriver::step_core(uint64_t c, bool in_frame) {
+  in_.l_rdata = in_.l_empty ? 0 : left_->word(l_reads_);
+  in_.r_rdata = in_.r_empty ? 0 : right_->word(r_reads_);
+  EdgeResult r;
+  r.out = core_->step(in_);  // the outputs before the edge; the core has clocked
+  const PuOutputs& o = r.out;
+  if (o.l_rinc) left_side_->log(c, in_.l_rdata, true), ++l_reads_;
+  if (o.r_rinc) right_side_->log(c, in_.r_rdata, true), ++r_reads_;
+  if (o.o_winc) out_side_->log(c, o.o_wdata, false), ++o_writes_;
+  if (in_frame && o.o_winc) {
+    // The frame counter only counts at an edge that writes the frame's last word (stereo_pu.v,
+    // PuModelCore): no need to look at the outputs after any other edge.
+    const PuOutputs after = core_->outputs();
+    if (after.frame_count != o.frame_count) {
+      r.frame_ended = true;
+      r.stall_count = after.stall_count;
+    }
+  }
+  return r;
+}
+
 void PuFifoDriver::cycle() {
   const uint64_t c = next_edge_;
   publish_edge_ = c + 1;  // what this edge logs is visible at once (its frame-end callback may look)
@@ -140,31 +162,22 @@ void PuFifoDriver::cycle() {
   in_.l_empty = empty_at(left_, l_reads_, c, l_writes_seen_);
   in_.r_empty = empty_at(right_, r_reads_, c, r_writes_seen_);
   in_.o_full = full_at(out_, o_writes_, c, o_reads_seen_);
-  in_.l_rdata = in_.l_empty ? 0 : left_->word(l_reads_);
-  in_.r_rdata = in_.r_empty ? 0 : right_->word(r_reads_);
-  const PuOutputs o = core_->step(in_);  // the outputs before the edge; the core has clocked
-  if (o.l_rinc) left_side_->log(c, in_.l_rdata, true), ++l_reads_;
-  if (o.r_rinc) right_side_->log(c, in_.r_rdata, true), ++r_reads_;
-  if (o.o_winc) out_side_->log(c, o.o_wdata, false), ++o_writes_;
-  if (o.busy) ++busy_cycles_;
+  const EdgeResult r = step_core(c, running_);
+  if (r.out.busy) ++busy_cycles_;
   if (start_high_) {  // the core sampled start at this edge
     in_.start = false;
     start_high_ = false;
     running_ = sim_running_ = true;
     ++started_;
-  } else if (running_ && o.o_winc) {
-    // The frame counter only counts at an edge that writes the frame's last word (stereo_pu.v,
-    // PuModelCore): no need to look at the outputs after any other edge.
-    const PuOutputs after = core_->outputs();
-    if (after.frame_count != o.frame_count) {
-      sim_running_ = false;
-      current_.done_edge = c;
-      current_.stall_cycles = after.stall_count;
-      finish_frame(current_);
-    }
+  } else if (r.frame_ended) {
+    sim_running_ = false;
+    current_.done_edge = c;
+    current_.stall_cycles = r.stall_count;
+    finish_frame(current_);
   }
   sim_edge_ = ++next_edge_;
 }
+
 
 void PuFifoDriver::finish_frame(const PuFrameRecord& r) {
   running_ = false;
@@ -203,23 +216,15 @@ void PuFifoDriver::run_ahead() {
         !settled_not_full(out_, o_writes_, c, o_reads_seen_))
       return;
     in_.l_empty = in_.r_empty = in_.o_full = false;
-    in_.l_rdata = left_->word(l_reads_);
-    in_.r_rdata = right_->word(r_reads_);
-    const PuOutputs o = core_->step(in_);
-    if (o.l_rinc) left_side_->log(c, in_.l_rdata, true), ++l_reads_;
-    if (o.r_rinc) right_side_->log(c, in_.r_rdata, true), ++r_reads_;
-    if (o.o_winc) out_side_->log(c, o.o_wdata, false), ++o_writes_;
-    busy_ahead_.push_back(o.busy ? 1 : 0);
+    const EdgeResult r = step_core(c, true);
+    busy_ahead_.push_back(r.out.busy ? 1 : 0);
     ++edges_ahead_;
-    if (o.o_winc) {
-      const PuOutputs after = core_->outputs();
-      if (after.frame_count != o.frame_count) {
-        sim_running_ = false;
-        done_ahead_ = true;
-        done_record_ = current_;
-        done_record_.done_edge = c;
-        done_record_.stall_cycles = after.stall_count;
-      }
+    if (r.frame_ended) {
+      sim_running_ = false;
+      done_ahead_ = true;
+      done_record_ = current_;
+      done_record_.done_edge = c;
+      done_record_.stall_cycles = r.stall_count;
     }
     ++sim_edge_;
   }

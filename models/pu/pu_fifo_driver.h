@@ -95,6 +95,14 @@ class PuFifoDriver {
   bool full_at(mem::AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& seen) const;
   // Run-ahead (see the header comment): simulate edges sim_edge_.. while their flags are settled.
   void run_ahead();
+  // One core edge c with in_'s flags set: feeds the head words, clocks, logs the FIFO accesses;
+  // frame_ended when (in_frame) this edge wrote the frame's last word.
+  struct EdgeResult {
+    PuOutputs out;
+    bool frame_ended = false;
+    uint64_t stall_count = 0;
+  };
+  EdgeResult step_core(uint64_t c, bool in_frame);
   bool settled_not_empty(mem::AsyncFifo* f, uint64_t reads, uint64_t c, uint64_t& seen) const;
   bool settled_not_full(mem::AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& seen) const;
   void publish_to(uint64_t to);  // makes simulated edges < to visible (to <= sim_edge_)
