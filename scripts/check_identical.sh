@@ -6,6 +6,8 @@
 # Usage: scripts/check_identical.sh REF_BIN NEW_BIN [--quick]
 #   REF_BIN  a stereovp built from the commit before the change (e.g. a copy of build/bin/stereovp)
 #   --quick  only the first five configurations
+# IGNORE_KEYS="a.b c.d" (environment): dotted keys dropped from config.json and stats.json before
+#   comparing, for a change that adds a configuration key on purpose (say which in the note).
 set -uo pipefail
 if [ $# -lt 2 ]; then
   echo "usage: $0 REF_BIN NEW_BIN [--quick]" >&2
@@ -35,6 +37,16 @@ CASES=(
   "arch3_model|0|--arch 3 --frames 2 --threshold 0"
   "odd_width_bin4|0|--arch 2 --frames 2 --set camera.binning=4 --set input.scene_width=322 --set input.scene_height=120"
   "arch4_rtl_request|0|--arch 4 --core rtl --frames 1 --set memory.policy=request --set input.scene_width=158 --set input.scene_height=100"
+  # Lossy and firmware cases: losses, their first/last times and the firmware's view must not move.
+  "sram40|4|--frames 2 --set clocks.sram_mhz=40"
+  "sram20|4|--frames 1 --set clocks.sram_mhz=20"
+  "depth16|4|--frames 2 --set memory.fifo_depth=16"
+  "request_burst4|4|--frames 2 --set memory.policy=request --set memory.burst_length=4"
+  "fw_threshold|0|--firmware threshold_change"
+  "fw_rectify|0|--firmware rectify"
+  "fw_error_paths|0|--firmware error_paths"
+  "fw_continuous|0|--firmware continuous"
+  "fw_boot_sram40|4|--firmware boot_capture --set clocks.sram_mhz=40"
 )
 [ "$QUICK" = "--quick" ] && CASES=("${CASES[@]:0:5}")
 
@@ -49,16 +61,39 @@ run_one() {  # bin dir args...
   grep -v '^In file: ' "$dir/stdout.raw" >"$dir/stdout"
   if [ -f "$dir/out/stats.json" ]; then
     python3 - "$dir/out/stats.json" >"$dir/stats" <<'PY'
-import json, sys
+import json, os, sys
 def strip(v):
     if isinstance(v, dict):
         return {k: strip(x) for k, x in v.items() if k not in ("wall_s", "sim_to_wall")}
     if isinstance(v, list):
         return [strip(x) for x in v]
     return v
-print(json.dumps(strip(json.load(open(sys.argv[1]))), indent=1, sort_keys=True))
+def drop(doc, dotted):
+    *path, last = dotted.split(".")
+    for k in path:
+        doc = doc.get(k, {}) if isinstance(doc, dict) else {}
+    if isinstance(doc, dict):
+        doc.pop(last, None)
+doc = strip(json.load(open(sys.argv[1])))
+for k in os.environ.get("IGNORE_KEYS", "").split():
+    drop(doc, k)
+print(json.dumps(doc, indent=1, sort_keys=True))
 PY
     rm "$dir/out/stats.json"
+  fi
+  if [ -f "$dir/out/config.json" ] && [ -n "${IGNORE_KEYS:-}" ]; then
+    python3 - "$dir/out/config.json" <<'PY'
+import json, os, sys
+doc = json.load(open(sys.argv[1]))
+for dotted in os.environ["IGNORE_KEYS"].split():
+    *path, last = dotted.split(".")
+    d = doc
+    for k in path:
+        d = d.get(k, {}) if isinstance(d, dict) else {}
+    if isinstance(d, dict):
+        d.pop(last, None)
+json.dump(doc, open(sys.argv[1], "w"), indent=1, sort_keys=True)
+PY
   fi
   (cd "$dir/out" 2>/dev/null && find . -type f | sort | xargs -r md5sum) >"$dir/files"
 }
