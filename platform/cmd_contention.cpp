@@ -1,7 +1,11 @@
 // stereovp contention: the thesis' traffic (two D5M cameras, processing unit, VGA) through the real
 // FIFO / memory-controller / SSRAM models; per-port figures, conservation check, optional search
 // for the lowest clean SRAM clock. Exit status 4 when words were lost (docs/contention.md).
+#include "cmd_contention.h"
+
 #include <chrono>
+#include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -11,7 +15,7 @@
 
 #include "commands.h"
 #include "golden/errors.h"
-#include "traffic/contention.h"
+#include "traffic/line_schedule.h"
 
 namespace stereovp::cli {
 
@@ -26,7 +30,46 @@ struct ContentionOptions {
   double cam_phase = 0.0;
   unsigned max_burst = 0, fp_length = 0;
   bool find_min = false;
+  std::vector<std::string> sets;
 };
+
+bool same_kind(const nlohmann::json& def, const nlohmann::json& v) {
+  if (def.is_number_unsigned() || def.is_number_integer()) return v.is_number_unsigned();
+  if (def.is_number_float()) return v.is_number();
+  return v.is_string() && def.is_string();
+}
+
+// The stats.json names of the controller ports (platform/board.cpp), for the contention JSON's
+// "ports" map: the same metric paths in a run's stats.json and here.
+const char* board_port_name(const std::string& port) {
+  static const char* const names[] = {"camera_left", "camera_right", "disparity", "spare_write",
+                                      "pu_left",     "pu_right",     "vga",       "spare_read"};
+  for (int p = 0; p < mem::kPorts; ++p)
+    if (port == mem::port_name(p)) return names[p];
+  return "unknown";
+}
+
+// Summary in the vocabulary of a run's stats.json: words_lost, data_lost, ports.<name>.<figure>.
+void add_summary(nlohmann::json& out, const mem::ContentionResult& r) {
+  out["words_lost"] = r.total_lost();
+  out["data_lost"] = !r.clean();
+  out["conserved"] = r.conserved();
+  out["busy_fraction"] = r.busy_fraction;
+  out["simulated_s"] = r.sim_time_s;
+  for (const auto& p : r.ports)
+    out["ports"][board_port_name(p.port)] = {
+        {"produced", p.produced},     {"delivered", p.delivered},   {"lost", p.lost},
+        {"overflows", p.overflows},   {"underflows", p.underflows}, {"bursts", p.bursts},
+        {"words", p.words},           {"mean_burst", p.mean_burst}, {"max_burst", p.max_burst},
+        {"mb_per_s", p.mbytes_per_s}, {"max_wait_us", p.max_wait_us}, {"high_water", p.high_water}};
+}
+
+void write_json(const std::string& path, const nlohmann::json& out) {
+  if (path.empty()) return;
+  std::ofstream f(path);
+  if (!f) throw InputError("cannot write " + path);
+  f << out.dump(2) << "\n";
+}
 
 void print_result(const mem::ContentionResult& r) {
   std::printf("policy %s, read-stop %s, SRAM %.1f MHz, FIFO depth %u, %u camera frames, %.2f ms simulated\n",
@@ -48,7 +91,30 @@ void print_result(const mem::ContentionResult& r) {
   else std::printf("clean: no word lost\n");
 }
 
-void run(const ContentionOptions& o) {
+// --set after the typed options; a key and its typed option given together are an error, not a
+// precedence rule to remember.
+void apply_sets(mem::ContentionConfig& c, const std::vector<std::string>& sets, const CLI::App& sub) {
+  std::vector<std::pair<std::string, nlohmann::json>> kv;
+  for (const auto& text : sets) kv.push_back(parse_set(text));
+  // The phase is in µs at the camera clock: after clocks.camera_mhz, wherever it was given.
+  std::stable_partition(kv.begin(), kv.end(), [](const auto& p) { return p.first != "camera.right.phase_us"; });
+  for (const auto& [key, value] : kv) {
+    for (const ContentionKey& k : contention_keys()) {
+      if (key != k.key) continue;
+      std::string opts = k.options;
+      for (std::size_t b = 0; b < opts.size();) {
+        const std::size_t e = std::min(opts.find(' ', b), opts.size());
+        const std::string opt = opts.substr(b, e - b);
+        if (sub.get_option(opt)->count() > 0)
+          throw InputError("--set " + key + " and " + opt + " both given (they are the same setting)");
+        b = e + 1;
+      }
+    }
+    apply_contention_key(c, key, value, "--set " + key);
+  }
+}
+
+void run(const ContentionOptions& o, const CLI::App& sub) {
   mem::ContentionConfig c;
   c.policy = mem::parse_policy(o.policy);
   c.read_stop = mem::parse_read_stop(o.read_stop);
@@ -62,26 +128,23 @@ void run(const ContentionOptions& o) {
   c.max_burst = o.max_burst;
   c.fp_length = o.fp_length;
   c.validate();
+  apply_sets(c, o.sets, sub);
   nlohmann::json out;
   int status = 0;
   if (o.find_min) {
     const mem::MinClockResult m = mem::find_min_clock(c, 1.0, std::max(1.1, o.sram_mhz), 0.1);
     for (const auto& [f, lost] : m.trace) out["search"].push_back({{"mhz", f}, {"words_lost", lost}});
     if (!m.found) {
-      std::printf("no clean SRAM clock up to 400 MHz  [policy %s, read-stop %s]\n", o.policy.c_str(),
-                  o.read_stop.c_str());
+      std::printf("no clean SRAM clock up to 400 MHz  [policy %s, read-stop %s]\n", mem::to_string(c.policy).c_str(),
+                  mem::to_string(c.read_stop).c_str());
       for (const auto& [f, lost] : m.trace) std::printf("  %.1f MHz: %llu words lost\n", f, (unsigned long long)lost);
       out["min_clock_mhz"] = nullptr;
-      if (!o.json.empty()) {
-        std::ofstream f(o.json);
-        if (!f) throw InputError("cannot write " + o.json);
-        f << out.dump(2) << "\n";
-      }
+      write_json(o.json, out);
       command_status() = kExitWordsLost;
       return;
     }
     std::printf("lowest clean SRAM clock (0.1 MHz steps): %.1f MHz  [policy %s, read-stop %s]\n", m.min_mhz,
-                o.policy.c_str(), o.read_stop.c_str());
+                mem::to_string(c.policy).c_str(), mem::to_string(c.read_stop).c_str());
     for (const auto& [f, lost] : m.trace) std::printf("  %.1f MHz: %llu words lost\n", f, (unsigned long long)lost);
     c.sram_mhz = m.min_mhz;
     out["min_clock_mhz"] = m.min_mhz;
@@ -89,16 +152,80 @@ void run(const ContentionOptions& o) {
   const mem::ContentionResult r = mem::run_contention(c);
   print_result(r);
   out["run"] = r.to_json();
-  if (!o.json.empty()) {
-    std::ofstream f(o.json);
-    if (!f) throw InputError("cannot write " + o.json);
-    f << out.dump(2) << "\n";
-  }
+  add_summary(out, r);
+  write_json(o.json, out);
   if (!r.clean()) status = kExitWordsLost;
   command_status() = status;
 }
 
 }  // namespace
+
+const std::vector<ContentionKey>& contention_keys() {
+  static const std::vector<ContentionKey> keys = {
+      {"frames", "--frames", 2u},
+      {"clocks.camera_mhz", "--cam-mhz", 96.0},
+      {"clocks.sram_mhz", "--sram-mhz", 50.0},
+      {"clocks.pu_mhz", "--pu-mhz", 10.0},
+      {"clocks.vga_mhz", "--vga-mhz", 25.175},
+      {"camera.right.phase_us", "--cam-phase", 0.0},
+      {"memory.fifo_depth", "--fifo-depth", 32u},
+      {"memory.policy", "--policy", "self-initiating"},
+      {"memory.read_stop", "--read-stop", "lookahead"},
+      {"memory.burst_length", "--max-burst --fp-length", 0u},
+      {"memory.request_write_threshold", "", 0u},
+      {"memory.request_read_threshold", "", 0u},
+  };
+  return keys;
+}
+
+std::pair<std::string, nlohmann::json> parse_set(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError("--set '" + text + "' is not key=value");
+  nlohmann::json value = nlohmann::json::parse(text.substr(eq + 1), nullptr, /*allow_exceptions=*/false);
+  if (value.is_discarded()) value = text.substr(eq + 1);  // bare words are strings: memory.policy=request
+  return {text.substr(0, eq), value};
+}
+
+void apply_contention_key(mem::ContentionConfig& c, const std::string& key, const nlohmann::json& v,
+                          const std::string& origin) {
+  const ContentionKey* k = nullptr;
+  for (const ContentionKey& candidate : contention_keys())
+    if (key == candidate.key) k = &candidate;
+  if (!k) {
+    std::string known;
+    for (const ContentionKey& candidate : contention_keys()) known += std::string(known.empty() ? "" : ", ") + candidate.key;
+    throw InputError(origin + ": '" + key + "' is not a contention key (" + known + ")");
+  }
+  if (!same_kind(k->value, v))
+    throw InputError(origin + ": configuration key '" + key + "' = " + v.dump() + " must be " +
+                     (k->value.is_string() ? "a string" : k->value.is_number_float() ? "a number" : "an unsigned integer"));
+  try {
+    if (key == "frames") c.frames = v.get<unsigned>();
+    else if (key == "clocks.camera_mhz") c.cam_mhz = v.get<double>();
+    else if (key == "clocks.sram_mhz") c.sram_mhz = v.get<double>();
+    else if (key == "clocks.pu_mhz") c.pu_mhz = v.get<double>();
+    else if (key == "clocks.vga_mhz") c.vga_mhz = v.get<double>();
+    else if (key == "memory.fifo_depth") c.fifo_depth = v.get<unsigned>();
+    else if (key == "memory.policy") c.policy = mem::parse_policy(v.get<std::string>());
+    else if (key == "memory.read_stop") c.read_stop = mem::parse_read_stop(v.get<std::string>());
+    else if (key == "memory.burst_length") c.max_burst = c.fp_length = v.get<unsigned>();
+    else if (key == "memory.request_write_threshold") c.write_threshold = v.get<unsigned>();
+    else if (key == "memory.request_read_threshold") c.read_threshold = v.get<unsigned>();
+    else if (key == "camera.right.phase_us") {
+      // The study places the right camera's frame start as a fraction of a frame; +0.5 edge makes
+      // the fraction's truncation land on the PIXCLK edge at or before phase_us.
+      const double period = double(mem::LinePattern::d5m_camera(1, 0, c.vblank_rows).frame_period);
+      const double us = v.get<double>(), frame_us = period / c.cam_mhz;
+      if (!(us >= 0 && us < frame_us))
+        throw InputError("camera.right.phase_us " + v.dump() + " out of range [0, " + std::to_string(frame_us) +
+                         ") (one camera frame)");
+      c.cam_r_phase = (std::floor(us * c.cam_mhz) + 0.5) / period;
+    }
+    c.validate();
+  } catch (const InputError& e) {
+    throw InputError(origin + ": " + e.what());
+  }
+}
 
 void add_contention_command(CLI::App& app) {
   auto o = std::make_shared<ContentionOptions>();
@@ -120,7 +247,9 @@ void add_contention_command(CLI::App& app) {
   sub->add_option("--json", o->json, "write figures as JSON");
   sub->add_flag("--find-min-clock", o->find_min,
                 "bisect the lowest SRAM clock with no overflow/underflow (0.1 MHz), then run it");
-  sub->callback([o] { run(*o); });
+  sub->add_option("--set", o->sets,
+                  "configuration key=value of docs/platform.md (repeatable; keys: docs/contention.md)");
+  sub->callback([o, sub] { run(*o, *sub); });
 }
 
 }  // namespace stereovp::cli

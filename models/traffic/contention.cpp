@@ -27,6 +27,8 @@ void ContentionConfig::validate() const {
     throw InputError("--fifo-depth " + std::to_string(fifo_depth) + " must be a power of two in [4, 65536]");
   if (max_burst > fifo_depth) throw InputError("--max-burst exceeds --fifo-depth");
   if (fp_length > fifo_depth) throw InputError("--fp-length exceeds --fifo-depth");
+  if (write_threshold > fifo_depth) throw InputError("memory.request_write_threshold exceeds --fifo-depth");
+  if (read_threshold >= fifo_depth) throw InputError("memory.request_read_threshold must be below --fifo-depth");
   if (frames < 1 || frames > 1000) throw InputError("--frames " + std::to_string(frames) + " out of range [1, 1000]");
   rng(cam_r_phase, 0.0, 1.0, "--cam-phase");
 }
@@ -108,6 +110,8 @@ ContentionResult run_contention(const ContentionConfig& cfg) {
   cc.read_stop = cfg.read_stop;
   cc.max_burst = cfg.max_burst;
   cc.fp_length = cfg.fp_length;
+  cc.write_threshold = cfg.write_threshold;
+  cc.read_threshold = cfg.read_threshold;
   std::array<AsyncFifo*, kPorts> fifos{};
   std::vector<std::unique_ptr<AsyncFifo>> own;
   std::vector<std::unique_ptr<PatternSchedule>> scheds;

@@ -26,6 +26,8 @@ struct ContentionConfig {
   double drain_us = 100.0;             // controller keeps running after the producers stop
   unsigned max_burst = 0;              // request policy: burst limit (0 = FIFO depth)
   unsigned fp_length = 0;              // fixed-priority LENGTH (0 = depth/2)
+  unsigned write_threshold = 0;        // request policy: write-port request level (0 = depth/2)
+  unsigned read_threshold = 0;         // request policy: read-port request level (0 = depth/2)
   void validate() const;               // InputError with the option named
 };
 
