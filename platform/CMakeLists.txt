@@ -5,6 +5,12 @@ add_executable(stereovp
   cmd_match.cpp
   cmd_contention.cpp
   cmd_run.cpp
+  cmd_sweep.cpp
+  cmd_sweep_spec.cpp
+  cmd_sweep_metrics.cpp
+  cmd_sweep_results.cpp
+  cmd_sweep_local.cpp
+  cmd_sweep_slurm.cpp
   board.cpp
   board_firmware.cpp
   config.cpp

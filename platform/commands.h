@@ -9,6 +9,7 @@ void add_scene_command(CLI::App& app);
 void add_match_command(CLI::App& app);
 void add_contention_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 
 // Exit status of a subcommand that ran (0 unless it has something to report, e.g. data lost).
 int& command_status();

@@ -40,6 +40,7 @@ extern "C" int sc_main(int argc, char* argv[]) {
   stereovp::cli::add_match_command(app);
   stereovp::cli::add_contention_command(app);
   stereovp::cli::add_run_command(app);
+  stereovp::cli::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
