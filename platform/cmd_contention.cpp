@@ -147,7 +147,8 @@ void run(const ContentionOptions& o, const CLI::App& sub) {
                 mem::to_string(c.policy).c_str(), mem::to_string(c.read_stop).c_str());
     for (const auto& [f, lost] : m.trace) std::printf("  %.1f MHz: %llu words lost\n", f, (unsigned long long)lost);
     c.sram_mhz = m.min_mhz;
-    out["min_clock_mhz"] = m.min_mhz;
+    // The bisection's grid is 0.1 MHz: report the grid value (43.3, not 43.300000000000004).
+    out["min_clock_mhz"] = std::round(m.min_mhz * 10.0) / 10.0;
   }
   const mem::ContentionResult r = mem::run_contention(c);
   print_result(r);

@@ -132,7 +132,7 @@ bool run_local(const Spec& spec, const std::vector<Point>& todo, const fs::path&
   std::map<pid_t, Running> running;
   const std::string exe = self_exe();
   std::size_t next = 0;
-  while (next < todo.size() || !running.empty()) {
+  while (!running.empty() || (!stop_requested() && next < todo.size())) {
     while (!stop_requested() && next < todo.size() && running.size() < jobs) {
       const Point& p = todo[next++];
       const fs::path dir = point_dir(out, p);

@@ -51,6 +51,9 @@ std::vector<std::string> contention_patterns() {
       "ports.{camera_left,camera_right,disparity,pu_left,pu_right,vga}.{produced,delivered,lost,overflows,"
       "underflows,bursts,words,mean_burst,max_burst,mb_per_s,max_wait_us,high_water}",
       "run.{sim_time_s,wall_s,busy_fraction,controller_steps,words_lost,conserved,clean}",
+      "run.ports.#.{port,role,produced,delivered,lost,residual,overflows,underflows,first_loss_us,last_loss_us,"
+      "bursts,words,mean_burst,max_burst,mb_per_s,max_wait_us,fifo_high_water,conserved}",
+      "search.#.{mhz,words_lost}",
       "run.config.{policy,read_stop,sram_mhz,cam_mhz,pu_mhz,vga_mhz,fifo_depth,frames,cam_phase,max_burst,fp_length}",
   };
 }
