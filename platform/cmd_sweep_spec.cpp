@@ -143,6 +143,10 @@ void parse_plots(Spec& s, const ojson& plots, const std::string& where) {
       bad(where, std::string("plot y must be ") + (lines ? "a metric" : "a swept key") + ": " + p.dump());
     if (lines && p.contains("series") && !is_key(p["series"])) bad(where, "plot series must be a swept key: " + p.dump());
     if (!lines && !is_metric(p.value("value", ojson()))) bad(where, "heatmap value must be a metric: " + p.dump());
+    const ojson only = p.value("where", ojson::object());
+    if (!only.is_object()) bad(where, "plot where must be an object of swept keys: " + p.dump());
+    for (auto it = only.begin(); it != only.end(); ++it)
+      if (!is_key(it.key())) bad(where, "plot where '" + it.key() + "' is not a swept key");
     const std::string reduce = p.value("reduce", "max");
     if (reduce != "max" && reduce != "min" && reduce != "mean") bad(where, "plot reduce must be max, min or mean");
   }

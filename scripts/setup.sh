@@ -8,6 +8,7 @@ PACKAGES=(
   cmake ninja-build g++ ccache pkg-config git python3 bc time
   libsystemc-dev verilator yosys
   libopencv-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+  python3-matplotlib munge slurm-wlm
 )
 
 missing=()

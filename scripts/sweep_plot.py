@@ -8,8 +8,8 @@ The plots are the spec's "plots" list (DIR/spec.json):
                                                              of another (e.g. minimum clock over FIFO
                                                              depth per policy)
   {"kind": "heatmap", "x": KEY, "y": KEY, "value": METRIC}  a metric over two keys
-with "reduce": "max" (default), "min" or "mean" over points that share the plotted coordinates, and
-an optional "title". Without a list: each metric over the first swept key (a line per value of the
+with "reduce": "max" (default), "min" or "mean" over points that share the plotted coordinates,
+"where": {KEY: VALUE, ...} to plot only the points with those values, and an optional "title". Without a list: each metric over the first swept key (a line per value of the
 second), and a heat map when the first two keys are grid keys. Points without a value (failed, or
 no clean clock found) are left out; a boolean metric plots as 0/1.
 Uses Debian's python3-matplotlib (scripts/setup.sh installs it).
@@ -70,8 +70,10 @@ def grouped(rows, coords, metric, reduce):
     return {k: REDUCE[reduce](v) for k, v in cells.items()}
 
 
-def plot_lines(rows, p, path):
+def plot_lines(rows, p, path, random_keys):
     x, y, series = p["x"], p["y"], p.get("series")
+    # Random samples of x are points of a cloud, not a curve: markers only.
+    style = {"linestyle": "none"} if x in random_keys else {}
     cells = grouped(rows, [x] + ([series] if series else []), y, p.get("reduce", "max"))
     xs, numeric = axis_values(rows, x)
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -81,7 +83,7 @@ def plot_lines(rows, p, path):
             continue
         px = [number(a) if numeric else xs.index(a) for a, _ in pts]
         ax.plot(px, [b for _, b in pts], marker="o", markersize=3 if len(pts) > 30 else 5,
-                label=f"{series} = {s}" if series else None)
+                label=f"{series} = {s}" if series else None, **style)
     if not numeric:
         ax.set_xticks(range(len(xs)), xs)
     ax.set_xlabel(x)
@@ -95,7 +97,7 @@ def plot_lines(rows, p, path):
     plt.close(fig)
 
 
-def plot_heatmap(rows, p, path):
+def plot_heatmap(rows, p, path, random_keys):
     x, y, value = p["x"], p["y"], p["value"]
     cells = grouped(rows, [x, y], value, p.get("reduce", "max"))
     xs, ys = axis_values(rows, x)[0], axis_values(rows, y)[0]
@@ -130,9 +132,13 @@ def main():
         sys.exit(2)
     os.makedirs(os.path.join(out, "plots"), exist_ok=True)
     items = []
+    random_keys = set(spec.get("random", {}).get("keys", {}))
     for n, p in enumerate(spec.get("plots") or default_plots(spec)):
         name = f"plot_{n:02d}_{p['kind']}.png"
-        (plot_lines if p["kind"] == "lines" else plot_heatmap)(rows, p, os.path.join(out, "plots", name))
+        where = {k: v if isinstance(v, str) else json.dumps(v) for k, v in p.get("where", {}).items()}
+        subset = [r for r in rows if all(number(r[k]) == number(v) if number(v) is not None else r[k] == v
+                                         for k, v in where.items())]
+        (plot_lines if p["kind"] == "lines" else plot_heatmap)(subset, p, os.path.join(out, "plots", name), random_keys)
         items.append((name, p))
     title = html.escape(spec.get("description", f"stereovp sweep: {spec['command']}"))
     body = "".join(f'<figure><img src="{n}"><figcaption>{html.escape(json.dumps(p))}</figcaption></figure>\n'
