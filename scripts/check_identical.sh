@@ -40,13 +40,13 @@ CASES=(
   # Lossy and firmware cases: losses, their first/last times and the firmware's view must not move.
   "sram40|4|--frames 2 --set clocks.sram_mhz=40"
   "sram20|4|--frames 1 --set clocks.sram_mhz=20"
-  "depth16|4|--frames 2 --set memory.fifo_depth=16"
+  "depth16|4|--frames 2 --set memory.fifo_depth=16 --set memory.request_read_threshold=8 --set memory.request_write_threshold=8"
   "request_burst4|4|--frames 2 --set memory.policy=request --set memory.burst_length=4"
   "fw_threshold|0|--firmware threshold_change"
   "fw_rectify|0|--firmware rectify"
   "fw_error_paths|0|--firmware error_paths"
   "fw_continuous|0|--firmware continuous"
-  "fw_boot_sram40|4|--firmware boot_capture --set clocks.sram_mhz=40"
+  "fw_boot_sram40|5|--firmware boot_capture --set clocks.sram_mhz=40"
 )
 [ "$QUICK" = "--quick" ] && CASES=("${CASES[@]:0:5}")
 
