@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <thread>
 
@@ -81,10 +82,23 @@ int run_task(const Spec& spec, const std::vector<Point>& points, const SweepOpti
   return complete ? 0 : kExitInterrupted;
 }
 
+bool on_path(const std::string& tool) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "";
+  for (std::size_t b = 0; b <= dirs.size();) {
+    const std::size_t e = std::min(dirs.find(':', b), dirs.size());
+    if (e > b && access((dirs.substr(b, e - b) + "/" + tool).c_str(), X_OK) == 0) return true;
+    b = e + 1;
+  }
+  return false;
+}
+
 int run_sweep(SweepOptions o) {
   const Spec spec = sweep::load_spec(o.spec);
   const std::vector<Point> points = sweep::expand(spec);
   sweep::validate_points(spec, points);
+  if (o.backend == "slurm" && !o.dry_run && o.task < 0 && !on_path("sbatch"))
+    throw InputError("--backend slurm: sbatch is not on PATH (Slurm's client commands; --dry-run only writes the script)");
   if (o.jobs == 0) o.jobs = std::max(1u, std::thread::hardware_concurrency());
   prepare_dir(spec, points, o);
   sweep::install_stop_handlers();

@@ -24,6 +24,8 @@ std::uint64_t splitmix64(std::uint64_t& state) {
 
 double unit(std::uint64_t& state) { return static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53; }
 
+constexpr std::size_t kMaxPoints = 10000000;
+
 // A spec error: one line naming the spec and the entry.
 [[noreturn]] void bad(const std::string& where, const std::string& what) {
   throw InputError("sweep spec " + where + ": " + what);
@@ -153,37 +155,9 @@ void parse_plots(Spec& s, const ojson& plots, const std::string& where) {
   s.plots = plots;
 }
 
-}  // namespace
-
-std::vector<std::string> Spec::swept_keys() const {
-  std::vector<std::string> k;
-  for (const auto& g : grid) k.push_back(g.first);
-  for (const auto& r : random) k.push_back(r.first);
-  return k;
-}
-
-Spec load_spec(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError("sweep spec '" + path + "' cannot be read");
-  Spec s;
-  const std::string where = "'" + path + "'";
-  try {
-    s.document = ojson::parse(f);
-  } catch (const ojson::parse_error& e) {
-    bad(where, std::string("not valid JSON: ") + e.what());
-  }
-  const ojson& doc = s.document;
-  if (!doc.is_object()) bad(where, "must be a JSON object");
-  static const std::set<std::string> fields = {"command", "description", "base", "grid", "random", "objective",
-                                               "metrics", "seed_keys", "plots", "slurm"};
-  for (auto it = doc.begin(); it != doc.end(); ++it)
-    if (!fields.count(it.key())) bad(where, "unknown field '" + it.key() + "'");
-  s.command = doc.value("command", "");
-  if (s.command != "contention" && s.command != "run") bad(where, "'command' must be \"contention\" or \"run\"");
-  std::set<std::string> seen;
-  auto take = [&](const std::string& key, const char* part) {
-    if (!seen.insert(key).second) bad(where, "key '" + key + "' appears twice (" + part + ")");
-  };
+// base, grid and random; take(key, part) refuses a key seen before.
+template <class Take>
+void parse_keys(Spec& s, const ojson& doc, const std::string& where, Take&& take) {
   const ojson& base = member(doc, "base", ojson::value_t::object, where);
   for (auto it = base.begin(); base.is_object() && it != base.end(); ++it) {
     take(it.key(), "base");
@@ -213,6 +187,44 @@ Spec load_spec(const std::string& path) {
       s.random.emplace_back(it.key(), parse_distribution(it.key(), it.value(), where));
     }
   }
+  std::size_t points = s.random.empty() ? 1 : s.random_count;
+  for (const auto& g : s.grid)
+    if ((points *= g.second.size()) > kMaxPoints) break;
+  if (points > kMaxPoints) bad(where, "declares more than " + std::to_string(kMaxPoints) + " points");
+}
+
+}  // namespace
+
+std::vector<std::string> Spec::swept_keys() const {
+  std::vector<std::string> k;
+  for (const auto& g : grid) k.push_back(g.first);
+  for (const auto& r : random) k.push_back(r.first);
+  return k;
+}
+
+Spec load_spec(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw InputError("sweep spec '" + path + "' cannot be read");
+  Spec s;
+  const std::string where = "'" + path + "'";
+  try {
+    s.document = ojson::parse(f);
+  } catch (const ojson::parse_error& e) {
+    bad(where, std::string("not valid JSON: ") + e.what());
+  }
+  const ojson& doc = s.document;
+  if (!doc.is_object()) bad(where, "must be a JSON object");
+  static const std::set<std::string> fields = {"command", "description", "base", "grid", "random", "objective",
+                                               "metrics", "seed_keys", "plots", "slurm"};
+  for (auto it = doc.begin(); it != doc.end(); ++it)
+    if (!fields.count(it.key())) bad(where, "unknown field '" + it.key() + "'");
+  s.command = doc.value("command", "");
+  if (s.command != "contention" && s.command != "run") bad(where, "'command' must be \"contention\" or \"run\"");
+  std::set<std::string> seen;  // every key once, over base, grid, random and seed_keys
+  auto take = [&](const std::string& key, const char* part) {
+    if (!seen.insert(key).second) bad(where, "key '" + key + "' appears twice (" + part + ")");
+  };
+  parse_keys(s, doc, where, take);
   if (s.grid.empty() && s.random.empty()) bad(where, "declares no points (no grid, no random): an empty sweep");
   parse_metrics_and_objective(s, doc, where);
   const ojson& seed_keys = member(doc, "seed_keys", ojson::value_t::array, where);
