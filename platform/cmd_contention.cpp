@@ -139,6 +139,7 @@ void run(const ContentionOptions& o, const CLI::App& sub) {
                   mem::to_string(c.read_stop).c_str());
       for (const auto& [f, lost] : m.trace) std::printf("  %.1f MHz: %llu words lost\n", f, (unsigned long long)lost);
       out["min_clock_mhz"] = nullptr;
+      out["data_lost"] = true;  // every clock tried lost words
       write_json(o.json, out);
       command_status() = kExitWordsLost;
       return;
