@@ -17,3 +17,6 @@ target_link_libraries(stereovp PRIVATE stereovp_pu_rtl)  # match --impl rtl (iss
 target_link_libraries(stereovp PRIVATE stereovp_camera_sc stereovp_memctrl_tlm stereovp_sram stereovp_vga_sc
   stereovp_pu_sc stereovp_systemc)  # the board (issue 5)
 target_link_libraries(stereovp PRIVATE stereovp_firmware stereovp_i2c)  # firmware on the board (issue 6)
+# The register blocks of the firmware side, each in its block's room.
+target_link_libraries(stereovp PRIVATE stereovp_board_regs stereovp_camif_regs stereovp_i2c_regs stereovp_memctrl_regs
+  stereovp_pu_regs stereovp_vga_regs stereovp_copy_engine)

@@ -1,8 +1,11 @@
 #pragma once
-// The board's firmware side (docs/firmware.md): the MMIO router and one register block per
-// controllable block of the register map (platform/regmap.json), the interrupt controller, the
-// two I2C masters with their buses to the cameras' two-wire slaves, the spare-port copy engine,
-// and the firmware runner executing one scenario from sw/scenarios/.
+// The board's firmware side (docs/firmware.md): the MMIO router with one register block per
+// instance of the register map (platform/regmap.json), the interrupt controller, the two I2C
+// masters with their buses to the cameras' two-wire slaves, the spare-port copy engine, and the
+// firmware runner executing one scenario from sw/scenarios/. Each block is a model in its own
+// room (models/pu/pu_regs.h, models/memctrl/memctrl_regs.h, models/camera/camif_regs.h,
+// models/i2c/i2c_regs.h, models/vga/vga_regs.h, models/traffic/copy_engine.h,
+// models/board/board_regs.h); this class wires them to the board's parts and to the runner.
 //
 // With firmware, the registers -- not the platform's frame-buffer bookkeeping -- decide the
 // frame bases, when the processing unit starts, what it samples, whether the cameras capture and
@@ -79,7 +82,7 @@ class FirmwareBoard {
   int exit_code() const;
   // Everything the firmware started has finished (the board may stop once the firmware is done).
   bool quiescent();
-  uint64_t torn_frames() const { return torn_frames_; }
+  uint64_t torn_frames() const;
   nlohmann::json stats() const;
   std::vector<std::string> losses() const;  // bus-visible losses of the firmware side
   bool failed() const;                       // the firmware did not return 0
@@ -87,8 +90,6 @@ class FirmwareBoard {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  uint64_t torn_frames_ = 0;
-  friend struct Impl;
 };
 
 }  // namespace stereovp::platform

@@ -13,3 +13,8 @@ target_compile_options(stereovp_camera PRIVATE ${STEREOVP_WARNINGS})
 add_library(stereovp_camera_sc STATIC camera_module.cpp)
 target_link_libraries(stereovp_camera_sc PUBLIC stereovp_camera stereovp_fifo stereovp_systemc)
 target_compile_options(stereovp_camera_sc PRIVATE ${STEREOVP_WARNINGS})
+
+# The camera interface's register block (MMIO, register-map type "camif"): capture gate and counters.
+add_library(stereovp_camif_regs STATIC camif_regs.cpp)
+target_link_libraries(stereovp_camif_regs PUBLIC stereovp_camera_sc stereovp_bus)
+target_compile_options(stereovp_camif_regs PRIVATE ${STEREOVP_WARNINGS})

@@ -9,3 +9,9 @@ target_compile_options(stereovp_memctrl PRIVATE ${STEREOVP_WARNINGS})
 add_library(stereovp_memctrl_tlm STATIC memctrl.cpp)
 target_link_libraries(stereovp_memctrl_tlm PUBLIC stereovp_memctrl stereovp_sram stereovp_systemc)
 target_compile_options(stereovp_memctrl_tlm PRIVATE ${STEREOVP_WARNINGS})
+
+# The controller's register block (MMIO, register-map type "memctrl"): policy, loss flags,
+# per-port bases (with their write history), geometry and enables.
+add_library(stereovp_memctrl_regs STATIC memctrl_regs.cpp)
+target_link_libraries(stereovp_memctrl_regs PUBLIC stereovp_memctrl stereovp_bus)
+target_compile_options(stereovp_memctrl_regs PRIVATE ${STEREOVP_WARNINGS})

@@ -26,3 +26,8 @@ target_compile_options(stereovp_pu_fifo PRIVATE ${STEREOVP_WARNINGS})
 add_library(stereovp_pu_sc STATIC pu_module.cpp)
 target_link_libraries(stereovp_pu_sc PUBLIC stereovp_pu_fifo stereovp_systemc)
 target_compile_options(stereovp_pu_sc PRIVATE ${STEREOVP_WARNINGS})
+
+# The PU's register block (MMIO, register-map type "pu"): start checks, frame releases, counters.
+add_library(stereovp_pu_regs STATIC pu_regs.cpp)
+target_link_libraries(stereovp_pu_regs PUBLIC stereovp_pu_fifo stereovp_memctrl stereovp_bus)
+target_compile_options(stereovp_pu_regs PRIVATE ${STEREOVP_WARNINGS})

@@ -10,3 +10,8 @@ target_compile_options(stereovp_vga PRIVATE ${STEREOVP_WARNINGS})
 add_library(stereovp_vga_sc STATIC vga_module.cpp)
 target_link_libraries(stereovp_vga_sc PUBLIC stereovp_vga stereovp_systemc)
 target_compile_options(stereovp_vga_sc PRIVATE ${STEREOVP_WARNINGS})
+
+# The VGA's register block (MMIO, register-map type "vga"): DISPLAY with its history, counters.
+add_library(stereovp_vga_regs STATIC vga_regs.cpp)
+target_link_libraries(stereovp_vga_regs PUBLIC stereovp_vga stereovp_bus)
+target_compile_options(stereovp_vga_regs PRIVATE ${STEREOVP_WARNINGS})
