@@ -4,45 +4,19 @@
 
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_initiator_socket.h>
 
 #include "bus/register.h"
 #include "bus/router.h"
 #include "irq/irq_controller.h"
 #include "regmap_gen.h"
+#include "tlm_initiator.h"
 
 namespace {
 
 using namespace stereovp;
 namespace rm = stereovp::regmap;
 
-struct Initiator : sc_core::sc_module {
-  tlm_utils::simple_initiator_socket<Initiator> socket{"socket"};
-  explicit Initiator(sc_core::sc_module_name n) : sc_module(n) {}
-  tlm::tlm_response_status access(tlm::tlm_command cmd, uint64_t addr, uint32_t* v, unsigned len = 4,
-                                  sc_core::sc_time* delay_out = nullptr, const unsigned char* be = nullptr) {
-    tlm::tlm_generic_payload gp;
-    unsigned char buf[8] = {};
-    if (cmd == tlm::TLM_WRITE_COMMAND) std::memcpy(buf, v, 4);
-    gp.set_command(cmd);
-    gp.set_address(addr);
-    gp.set_data_ptr(buf);
-    gp.set_data_length(len);
-    gp.set_streaming_width(len);
-    if (be) {
-      gp.set_byte_enable_ptr(const_cast<unsigned char*>(be));
-      gp.set_byte_enable_length(4);
-    }
-    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-    sc_core::sc_time d = sc_core::SC_ZERO_TIME;
-    socket->b_transport(gp, d);
-    if (delay_out) *delay_out = d;
-    if (cmd == tlm::TLM_READ_COMMAND && gp.is_response_ok()) std::memcpy(v, buf, 4);
-    return gp.get_response_status();
-  }
-  tlm::tlm_response_status rd(uint64_t a, uint32_t* v) { return access(tlm::TLM_READ_COMMAND, a, v); }
-  tlm::tlm_response_status wr(uint64_t a, uint32_t v) { return access(tlm::TLM_WRITE_COMMAND, a, &v); }
-};
+using Initiator = stereovp::testing::TlmInitiator;
 
 // One elaboration for the whole file (SystemC elaborates once per process).
 struct Bench {
