@@ -5,3 +5,4 @@ stereovp_add_test(test_vga_memctrl SOURCES test_vga_memctrl.cpp LIBS stereovp_vg
   LABELS vga memctrl TIMEOUT 300)
 stereovp_add_test(test_vga_tlm SOURCES test_vga_tlm.cpp LIBS stereovp_vga_sc stereovp_memctrl_tlm SYSTEMC
   LABELS vga memctrl TIMEOUT 300)
+stereovp_add_test(test_vga_regs SOURCES test_vga_regs.cpp LIBS stereovp_vga_regs LABELS vga bus SYSTEMC TIMEOUT 120)
