@@ -38,13 +38,9 @@ struct Bench {
     pu.reg("CTRL").on_write([](uint32_t v, uint32_t, bus::ps_t) { return v != 0x3; });  // refuses 3
   }
 };
+// Ending elaboration binds the router's multi-socket.
 Bench& bench() {
-  static Bench* b = [] {
-    auto* x = new Bench;
-    sc_core::sc_start(sc_core::SC_ZERO_TIME);  // ends elaboration: the router's multi-socket binds
-    return x;
-  }();
-  return *b;
+  return stereovp::testing::elaborate_once<Bench>([] { return new Bench; });
 }
 
 TEST(RegisterBlock, ResetValuesComeFromTheRegisterMap) {

@@ -71,14 +71,13 @@ struct Rig : bus::CatchUp {
   tlm::tlm_response_status wr(uint32_t off, uint32_t v, uint64_t t) { return cpu.wr(off, v, t); }
 };
 
+using Rigs = std::vector<std::unique_ptr<Rig>>;
 Rig& rig(int i) {
-  static std::vector<std::unique_ptr<Rig>>* rigs = [] {
-    auto* v = new std::vector<std::unique_ptr<Rig>>;
-    for (int k = 0; k < 4; ++k) v->push_back(std::make_unique<Rig>("memctrl" + std::to_string(k)));
-    sc_core::sc_start(sc_core::SC_ZERO_TIME);
-    return v;
-  }();
-  return *rigs->at(size_t(i));
+  return *stereovp::testing::elaborate_once<Rigs>([] {
+            auto* v = new Rigs;
+            for (int k = 0; k < 4; ++k) v->push_back(std::make_unique<Rig>("memctrl" + std::to_string(k)));
+            return v;
+          }).at(size_t(i));
 }
 
 TEST(MemCtrlRegs, ResetPowerUpValuesAndAccessRights) {

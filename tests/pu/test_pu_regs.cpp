@@ -112,14 +112,13 @@ struct Rig : bus::CatchUp {
 
 // SystemC elaborates once per process: every test's rig exists before the first access.
 constexpr int kRigs = 5;
+using Rigs = std::vector<std::unique_ptr<Rig>>;
 Rig& rig(int i) {
-  static std::vector<std::unique_ptr<Rig>>* rigs = [] {
-    auto* v = new std::vector<std::unique_ptr<Rig>>;
-    for (int k = 0; k < kRigs; ++k) v->push_back(std::make_unique<Rig>("pu" + std::to_string(k)));
-    sc_core::sc_start(sc_core::SC_ZERO_TIME);
-    return v;
-  }();
-  return *rigs->at(size_t(i));
+  return *stereovp::testing::elaborate_once<Rigs>([] {
+            auto* v = new Rigs;
+            for (int k = 0; k < kRigs; ++k) v->push_back(std::make_unique<Rig>("pu" + std::to_string(k)));
+            return v;
+          }).at(size_t(i));
 }
 
 TEST(PuRegs, ResetValuesAndAccessRights) {

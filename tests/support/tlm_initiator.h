@@ -55,6 +55,19 @@ struct TlmInitiator : sc_core::sc_module {
   }
 };
 
+// SystemC elaborates once per process: make() builds every module of the test file (kept for the
+// process's life: the kernel holds pointers into them), then elaboration ends; every call returns
+// that one instance.
+template <typename T, typename Make>
+T& elaborate_once(Make make) {
+  static T* t = [&] {
+    T* x = make();
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    return x;
+  }();
+  return *t;
+}
+
 constexpr uint64_t us(double x) { return static_cast<uint64_t>(x * 1e6); }  // microseconds in ps
 
 }  // namespace stereovp::testing

@@ -71,15 +71,14 @@ struct Rig : bus::CatchUp {
   }
 };
 
+using Rigs = std::vector<std::unique_ptr<Rig>>;
 Rig& rig(int i) {
-  static std::vector<std::unique_ptr<Rig>>* rigs = [] {
-    auto* v = new std::vector<std::unique_ptr<Rig>>;
-    v->push_back(std::make_unique<Rig>("served", true));
-    v->push_back(std::make_unique<Rig>("unserved", false));
-    sc_core::sc_start(sc_core::SC_ZERO_TIME);
-    return v;
-  }();
-  return *rigs->at(size_t(i));
+  return *stereovp::testing::elaborate_once<Rigs>([] {
+            auto* v = new Rigs;
+            v->push_back(std::make_unique<Rig>("served", true));
+            v->push_back(std::make_unique<Rig>("unserved", false));
+            return v;
+          }).at(size_t(i));
 }
 
 TEST(CopyEngine, CopiesR3ToW3AtItsPeriodFromItsStartDelayOn) {

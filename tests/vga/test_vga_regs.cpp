@@ -51,12 +51,7 @@ struct Rig : bus::CatchUp {
 };
 
 Rig& rig() {
-  static Rig* r = [] {
-    auto* x = new Rig;
-    sc_core::sc_start(sc_core::SC_ZERO_TIME);
-    return x;
-  }();
-  return *r;
+  return stereovp::testing::elaborate_once<Rig>([] { return new Rig; });
 }
 
 TEST(VgaRegs, DisplayIsSampledAtEachFramesFirstPixel) {
