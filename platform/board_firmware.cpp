@@ -201,7 +201,7 @@ struct FirmwareBoard::Impl : bus::CatchUp {
   }
   const bus::RegisterBlock* block_named(const std::string& n) const {
     return n == "board"         ? &board_regs.block()
-           : n == "irq"         ? &const_cast<irq::IrqController&>(irq).block()
+           : n == "irq"         ? &irq.block()
            : n == "i2c_left"    ? &i2c[0].regs->block()
            : n == "i2c_right"   ? &i2c[1].regs->block()
            : n == "camif_left"  ? &camif[0]->block()

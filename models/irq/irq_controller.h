@@ -28,6 +28,7 @@ class IrqController : public sc_core::sc_module {
   explicit IrqController(sc_core::sc_module_name name);
 
   bus::RegisterBlock& block() { return block_; }
+  const bus::RegisterBlock& block() const { return block_; }
 
   // Line `line` fires at time t (any order of t across calls).
   void raise(int line, ps_t t);
