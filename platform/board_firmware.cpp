@@ -90,6 +90,7 @@ struct FirmwareBoard::Impl : bus::CatchUp {
 
   bus::Router router{"mmio"};
   irq::IrqController irq{"irq"};
+  std::unique_ptr<cpu::FirmwareRunner> runner;  // before the copy engine, which asks its horizon
   board::TornFrameCheck torn;
   board::BoardRegs board_regs;
   mem::MemCtrlRegs memctrl_regs;
@@ -98,7 +99,6 @@ struct FirmwareBoard::Impl : bus::CatchUp {
   mem::CopyEngine copy;
   std::array<std::unique_ptr<camera::CamifRegs>, 2> camif;
   std::array<I2cSide, 2> i2c;
-  std::unique_ptr<cpu::FirmwareRunner> runner;
   std::map<uint32_t, FirmwareBoard::DispFrame> disp_frames;
 
   explicit Impl(const FirmwareBoardParts& parts)
