@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(
-  cmake ninja-build g++ ccache pkg-config git python3 bc time
+  cmake ninja-build g++ ccache pkg-config git python3 python3-venv bc time
   libsystemc-dev verilator yosys
   libopencv-dev libgtest-dev libcli11-dev nlohmann-json3-dev
 )
@@ -20,6 +20,21 @@ if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}" >&2
   $SUDO apt-get update -q
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# The register map's generator tools (scripts/regmap/generate.sh and the regmap tests), pinned, in
+# the project's virtual environment .venv/. The build itself uses the committed generated files.
+REGMAP_TOOLS=(systemrdl-compiler==1.33.0 peakrdl-cheader==1.1.0 peakrdl-markdown==1.0.3 peakrdl-ipxact==3.5.0
+  peakrdl-html==2.12.2)
+if ! .venv/bin/python - "${REGMAP_TOOLS[@]}" 2>/dev/null <<'EOF'
+import sys
+from importlib.metadata import version
+sys.exit(any(version(n) != v for n, v in (a.split("==") for a in sys.argv[1:])))
+EOF
+then
+  echo "setup: installing ${REGMAP_TOOLS[*]} into .venv" >&2
+  [ -x .venv/bin/python ] || python3 -m venv .venv
+  .venv/bin/python -m pip install -q --disable-pip-version-check "${REGMAP_TOOLS[@]}"
 fi
 
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"

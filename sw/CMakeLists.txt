@@ -1,33 +1,17 @@
-# Firmware: the register-map headers generated from platform/regmap.json, the C11 drivers over
+# Firmware: the register-map headers generated from platform/regmap.rdl, the C11 drivers over
 # the HAL (sw/hal/hal.h), and a bare-metal compile check of the same code.
 
 # ---------------------------------------------------------------- generated register map
-# One source, three views: the firmware's C header, the models' C++ declarations (models/bus,
-# models/irq) and the document.
-set(STEREOVP_REGMAP_JSON ${PROJECT_SOURCE_DIR}/platform/regmap.json)
-set(STEREOVP_REGMAP_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/regmap/gen_regmap.py)
+# platform/regmap.rdl (SystemRDL) is the one source; scripts/regmap/generate.sh writes its views
+# into platform/generated/ (the firmware's C header over peakrdl-cheader's, the models' C++ tables,
+# IP-XACT) and docs/register-map.md. They are committed, so the build needs no Python packages;
+# the regmap tests fail when one is stale.
+set(STEREOVP_REGMAP_DIR ${PROJECT_SOURCE_DIR}/platform/generated)
 set(STEREOVP_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
-set(STEREOVP_REGMAP_OUTPUTS
-    ${STEREOVP_GENERATED_DIR}/stereovp_regs.h
-    ${STEREOVP_GENERATED_DIR}/regmap_gen.h
-    ${STEREOVP_GENERATED_DIR}/register-map.md)
 
-add_custom_command(
-  OUTPUT ${STEREOVP_REGMAP_OUTPUTS}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${STEREOVP_GENERATED_DIR}
-  COMMAND python3 ${STEREOVP_REGMAP_SCRIPT} ${STEREOVP_REGMAP_JSON}
-          --c ${STEREOVP_GENERATED_DIR}/stereovp_regs.h
-          --cxx ${STEREOVP_GENERATED_DIR}/regmap_gen.h
-          --md ${STEREOVP_GENERATED_DIR}/register-map.md
-  DEPENDS ${STEREOVP_REGMAP_JSON} ${STEREOVP_REGMAP_SCRIPT}
-  COMMENT "Generating the register map views from platform/regmap.json"
-  VERBATIM)
-add_custom_target(stereovp_regmap DEPENDS ${STEREOVP_REGMAP_OUTPUTS})
-
-# Link this to use stereovp_regs.h or regmap_gen.h: include path plus the generation step.
+# Link this to use stereovp_regs.h or regmap_gen.h.
 add_library(stereovp_regmap_headers INTERFACE)
-target_include_directories(stereovp_regmap_headers INTERFACE ${STEREOVP_GENERATED_DIR})
-add_dependencies(stereovp_regmap_headers stereovp_regmap)
+target_include_directories(stereovp_regmap_headers INTERFACE ${STEREOVP_REGMAP_DIR})
 
 # ---------------------------------------------------------------- firmware sources
 set(STEREOVP_FW_DRIVERS
