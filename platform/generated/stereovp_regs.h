@@ -26,7 +26,7 @@
 
 /* board: offsets inside a block of this type, reset values, fields. */
 #define SVP_BOARD_ID ((uint32_t)offsetof(board_t, ID)) /* read-only */
-#define SVP_BOARD_ID_RESET (((uint32_t)BOARD__ID__VALUE_reset << BOARD__ID__VALUE_bp))
+#define SVP_BOARD_ID_RESET ((uint32_t)BOARD__ID__VALUE_reset << BOARD__ID__VALUE_bp)
 #define SVP_BOARD_VERSION ((uint32_t)offsetof(board_t, VERSION)) /* read-only */
 #define SVP_BOARD_VERSION_RESET (((uint32_t)BOARD__VERSION__MINOR_reset << BOARD__VERSION__MINOR_bp) | ((uint32_t)BOARD__VERSION__MAJOR_reset << BOARD__VERSION__MAJOR_bp))
 #define SVP_BOARD_VERSION_MINOR_SHIFT ((uint32_t)BOARD__VERSION__MINOR_bp)
@@ -40,7 +40,7 @@
 #define SVP_BOARD_SWITCHES_SINGLE_BUFFER_SHIFT ((uint32_t)BOARD__SWITCHES__SINGLE_BUFFER_bp)
 #define SVP_BOARD_SWITCHES_SINGLE_BUFFER_MASK ((uint32_t)BOARD__SWITCHES__SINGLE_BUFFER_bm)
 #define SVP_BOARD_LEDS ((uint32_t)offsetof(board_t, LEDS)) /* read/write */
-#define SVP_BOARD_LEDS_RESET (((uint32_t)BOARD__LEDS__RED_reset << BOARD__LEDS__RED_bp))
+#define SVP_BOARD_LEDS_RESET ((uint32_t)BOARD__LEDS__RED_reset << BOARD__LEDS__RED_bp)
 #define SVP_BOARD_LEDS_RED_SHIFT ((uint32_t)BOARD__LEDS__RED_bp)
 #define SVP_BOARD_LEDS_RED_MASK ((uint32_t)BOARD__LEDS__RED_bm)
 #define SVP_BOARD_SCENE_SIZE ((uint32_t)offsetof(board_t, SCENE_SIZE)) /* read-only */
@@ -50,11 +50,11 @@
 #define SVP_BOARD_SCENE_SIZE_HEIGHT_SHIFT ((uint32_t)BOARD__SCENE_SIZE__HEIGHT_bp)
 #define SVP_BOARD_SCENE_SIZE_HEIGHT_MASK ((uint32_t)BOARD__SCENE_SIZE__HEIGHT_bm)
 #define SVP_BOARD_FRAMES ((uint32_t)offsetof(board_t, FRAMES)) /* read-only */
-#define SVP_BOARD_FRAMES_RESET (((uint32_t)BOARD__FRAMES__VALUE_reset << BOARD__FRAMES__VALUE_bp))
+#define SVP_BOARD_FRAMES_RESET ((uint32_t)BOARD__FRAMES__VALUE_reset << BOARD__FRAMES__VALUE_bp)
 #define SVP_BOARD_TIME_US ((uint32_t)offsetof(board_t, TIME_US)) /* read-only */
-#define SVP_BOARD_TIME_US_RESET (((uint32_t)BOARD__TIME_US__VALUE_reset << BOARD__TIME_US__VALUE_bp))
+#define SVP_BOARD_TIME_US_RESET ((uint32_t)BOARD__TIME_US__VALUE_reset << BOARD__TIME_US__VALUE_bp)
 #define SVP_BOARD_TORN_FRAMES ((uint32_t)offsetof(board_t, TORN_FRAMES)) /* read-only */
-#define SVP_BOARD_TORN_FRAMES_RESET (((uint32_t)BOARD__TORN_FRAMES__VALUE_reset << BOARD__TORN_FRAMES__VALUE_bp))
+#define SVP_BOARD_TORN_FRAMES_RESET ((uint32_t)BOARD__TORN_FRAMES__VALUE_reset << BOARD__TORN_FRAMES__VALUE_bp)
 
 /* irq: offsets inside a block of this type, reset values, fields. */
 #define SVP_IRQ_PENDING ((uint32_t)offsetof(irq_t, PENDING)) /* read-only */
@@ -150,7 +150,7 @@
 
 /* i2c: offsets inside a block of this type, reset values, fields. */
 #define SVP_I2C_PRESCALE ((uint32_t)offsetof(i2c_t, PRESCALE)) /* read/write */
-#define SVP_I2C_PRESCALE_RESET (((uint32_t)I2C__PRESCALE__VALUE_reset << I2C__PRESCALE__VALUE_bp))
+#define SVP_I2C_PRESCALE_RESET ((uint32_t)I2C__PRESCALE__VALUE_reset << I2C__PRESCALE__VALUE_bp)
 #define SVP_I2C_PRESCALE_VALUE_SHIFT ((uint32_t)I2C__PRESCALE__VALUE_bp)
 #define SVP_I2C_PRESCALE_VALUE_MASK ((uint32_t)I2C__PRESCALE__VALUE_bm)
 #define SVP_I2C_CTRL ((uint32_t)offsetof(i2c_t, CTRL)) /* read/write */
@@ -160,11 +160,11 @@
 #define SVP_I2C_CTRL_EN_SHIFT ((uint32_t)I2C__CTRL__EN_bp)
 #define SVP_I2C_CTRL_EN_MASK ((uint32_t)I2C__CTRL__EN_bm)
 #define SVP_I2C_TXR ((uint32_t)offsetof(i2c_t, TXR)) /* write-only */
-#define SVP_I2C_TXR_RESET (((uint32_t)I2C__TXR__DATA_reset << I2C__TXR__DATA_bp))
+#define SVP_I2C_TXR_RESET ((uint32_t)I2C__TXR__DATA_reset << I2C__TXR__DATA_bp)
 #define SVP_I2C_TXR_DATA_SHIFT ((uint32_t)I2C__TXR__DATA_bp)
 #define SVP_I2C_TXR_DATA_MASK ((uint32_t)I2C__TXR__DATA_bm)
 #define SVP_I2C_RXR ((uint32_t)offsetof(i2c_t, RXR)) /* read-only */
-#define SVP_I2C_RXR_RESET (((uint32_t)I2C__RXR__DATA_reset << I2C__RXR__DATA_bp))
+#define SVP_I2C_RXR_RESET ((uint32_t)I2C__RXR__DATA_reset << I2C__RXR__DATA_bp)
 #define SVP_I2C_RXR_DATA_SHIFT ((uint32_t)I2C__RXR__DATA_bp)
 #define SVP_I2C_RXR_DATA_MASK ((uint32_t)I2C__RXR__DATA_bm)
 #define SVP_I2C_CMD ((uint32_t)offsetof(i2c_t, CMD)) /* write-only */
@@ -196,17 +196,17 @@
 
 /* camif: offsets inside a block of this type, reset values, fields. */
 #define SVP_CAMIF_CTRL ((uint32_t)offsetof(camif_t, CTRL)) /* read/write */
-#define SVP_CAMIF_CTRL_RESET (((uint32_t)CAMIF__CTRL__CAPTURE_reset << CAMIF__CTRL__CAPTURE_bp))
+#define SVP_CAMIF_CTRL_RESET ((uint32_t)CAMIF__CTRL__CAPTURE_reset << CAMIF__CTRL__CAPTURE_bp)
 #define SVP_CAMIF_CTRL_CAPTURE_SHIFT ((uint32_t)CAMIF__CTRL__CAPTURE_bp)
 #define SVP_CAMIF_CTRL_CAPTURE_MASK ((uint32_t)CAMIF__CTRL__CAPTURE_bm)
 #define SVP_CAMIF_FRAMES_STARTED ((uint32_t)offsetof(camif_t, FRAMES_STARTED)) /* read-only */
-#define SVP_CAMIF_FRAMES_STARTED_RESET (((uint32_t)CAMIF__FRAMES_STARTED__VALUE_reset << CAMIF__FRAMES_STARTED__VALUE_bp))
+#define SVP_CAMIF_FRAMES_STARTED_RESET ((uint32_t)CAMIF__FRAMES_STARTED__VALUE_reset << CAMIF__FRAMES_STARTED__VALUE_bp)
 #define SVP_CAMIF_FRAMES_CAPTURED ((uint32_t)offsetof(camif_t, FRAMES_CAPTURED)) /* read-only */
-#define SVP_CAMIF_FRAMES_CAPTURED_RESET (((uint32_t)CAMIF__FRAMES_CAPTURED__VALUE_reset << CAMIF__FRAMES_CAPTURED__VALUE_bp))
+#define SVP_CAMIF_FRAMES_CAPTURED_RESET ((uint32_t)CAMIF__FRAMES_CAPTURED__VALUE_reset << CAMIF__FRAMES_CAPTURED__VALUE_bp)
 #define SVP_CAMIF_FRAMES_SKIPPED ((uint32_t)offsetof(camif_t, FRAMES_SKIPPED)) /* read-only */
-#define SVP_CAMIF_FRAMES_SKIPPED_RESET (((uint32_t)CAMIF__FRAMES_SKIPPED__VALUE_reset << CAMIF__FRAMES_SKIPPED__VALUE_bp))
+#define SVP_CAMIF_FRAMES_SKIPPED_RESET ((uint32_t)CAMIF__FRAMES_SKIPPED__VALUE_reset << CAMIF__FRAMES_SKIPPED__VALUE_bp)
 #define SVP_CAMIF_FRAMES_OVERFLOW ((uint32_t)offsetof(camif_t, FRAMES_OVERFLOW)) /* read-only */
-#define SVP_CAMIF_FRAMES_OVERFLOW_RESET (((uint32_t)CAMIF__FRAMES_OVERFLOW__VALUE_reset << CAMIF__FRAMES_OVERFLOW__VALUE_bp))
+#define SVP_CAMIF_FRAMES_OVERFLOW_RESET ((uint32_t)CAMIF__FRAMES_OVERFLOW__VALUE_reset << CAMIF__FRAMES_OVERFLOW__VALUE_bp)
 #define SVP_CAMIF_GEOMETRY ((uint32_t)offsetof(camif_t, GEOMETRY)) /* read-only */
 #define SVP_CAMIF_GEOMETRY_RESET (((uint32_t)CAMIF__GEOMETRY__WIDTH_reset << CAMIF__GEOMETRY__WIDTH_bp) | ((uint32_t)CAMIF__GEOMETRY__HEIGHT_reset << CAMIF__GEOMETRY__HEIGHT_bp))
 #define SVP_CAMIF_GEOMETRY_WIDTH_SHIFT ((uint32_t)CAMIF__GEOMETRY__WIDTH_bp)
@@ -214,11 +214,11 @@
 #define SVP_CAMIF_GEOMETRY_HEIGHT_SHIFT ((uint32_t)CAMIF__GEOMETRY__HEIGHT_bp)
 #define SVP_CAMIF_GEOMETRY_HEIGHT_MASK ((uint32_t)CAMIF__GEOMETRY__HEIGHT_bm)
 #define SVP_CAMIF_FRAME_US ((uint32_t)offsetof(camif_t, FRAME_US)) /* read-only */
-#define SVP_CAMIF_FRAME_US_RESET (((uint32_t)CAMIF__FRAME_US__VALUE_reset << CAMIF__FRAME_US__VALUE_bp))
+#define SVP_CAMIF_FRAME_US_RESET ((uint32_t)CAMIF__FRAME_US__VALUE_reset << CAMIF__FRAME_US__VALUE_bp)
 
 /* memctrl: offsets inside a block of this type, reset values, fields. */
 #define SVP_MEMCTRL_CTRL ((uint32_t)offsetof(memctrl_t, CTRL)) /* read/write */
-#define SVP_MEMCTRL_CTRL_RESET (((uint32_t)MEMCTRL__CTRL__POLICY_reset << MEMCTRL__CTRL__POLICY_bp))
+#define SVP_MEMCTRL_CTRL_RESET ((uint32_t)MEMCTRL__CTRL__POLICY_reset << MEMCTRL__CTRL__POLICY_bp)
 #define SVP_MEMCTRL_CTRL_POLICY_SHIFT ((uint32_t)MEMCTRL__CTRL__POLICY_bp)
 #define SVP_MEMCTRL_CTRL_POLICY_MASK ((uint32_t)MEMCTRL__CTRL__POLICY_bm)
 #define SVP_MEMCTRL_ERR_STATUS ((uint32_t)offsetof(memctrl_t, ERR_STATUS)) /* read-only */
@@ -234,9 +234,9 @@
 #define SVP_MEMCTRL_ERR_CLEAR_UNDERFLOW_SHIFT ((uint32_t)MEMCTRL__ERR_CLEAR__UNDERFLOW_bp)
 #define SVP_MEMCTRL_ERR_CLEAR_UNDERFLOW_MASK ((uint32_t)MEMCTRL__ERR_CLEAR__UNDERFLOW_bm)
 #define SVP_MEMCTRL_CYCLES ((uint32_t)offsetof(memctrl_t, CYCLES)) /* read-only */
-#define SVP_MEMCTRL_CYCLES_RESET (((uint32_t)MEMCTRL__CYCLES__VALUE_reset << MEMCTRL__CYCLES__VALUE_bp))
+#define SVP_MEMCTRL_CYCLES_RESET ((uint32_t)MEMCTRL__CYCLES__VALUE_reset << MEMCTRL__CYCLES__VALUE_bp)
 #define SVP_MEMCTRL_BUSY_CYCLES ((uint32_t)offsetof(memctrl_t, BUSY_CYCLES)) /* read-only */
-#define SVP_MEMCTRL_BUSY_CYCLES_RESET (((uint32_t)MEMCTRL__BUSY_CYCLES__VALUE_reset << MEMCTRL__BUSY_CYCLES__VALUE_bp))
+#define SVP_MEMCTRL_BUSY_CYCLES_RESET ((uint32_t)MEMCTRL__BUSY_CYCLES__VALUE_reset << MEMCTRL__BUSY_CYCLES__VALUE_bp)
 #define SVP_MEMCTRL_PORT_COUNT ((uint32_t)(sizeof(((memctrl_t *)0)->PORT) / sizeof(memctrl__PORT_t)))
 #define SVP_MEMCTRL_PORT_BASE(i) ((uint32_t)(offsetof(memctrl_t, PORT) + sizeof(memctrl__PORT_t) * (unsigned)(i) + offsetof(memctrl__PORT_t, BASE)))
 #define SVP_MEMCTRL_PORT_BASE_ADDR_SHIFT ((uint32_t)MEMCTRL__PORT__BASE__ADDR_bp)
@@ -259,15 +259,15 @@
 #define SVP_PU_CTRL_CONTINUOUS_SHIFT ((uint32_t)PU__CTRL__CONTINUOUS_bp)
 #define SVP_PU_CTRL_CONTINUOUS_MASK ((uint32_t)PU__CTRL__CONTINUOUS_bm)
 #define SVP_PU_THRESHOLD ((uint32_t)offsetof(pu_t, THRESHOLD)) /* read/write */
-#define SVP_PU_THRESHOLD_RESET (((uint32_t)PU__THRESHOLD__T_reset << PU__THRESHOLD__T_bp))
+#define SVP_PU_THRESHOLD_RESET ((uint32_t)PU__THRESHOLD__T_reset << PU__THRESHOLD__T_bp)
 #define SVP_PU_THRESHOLD_T_SHIFT ((uint32_t)PU__THRESHOLD__T_bp)
 #define SVP_PU_THRESHOLD_T_MASK ((uint32_t)PU__THRESHOLD__T_bm)
 #define SVP_PU_WIDTH ((uint32_t)offsetof(pu_t, WIDTH)) /* read/write */
-#define SVP_PU_WIDTH_RESET (((uint32_t)PU__WIDTH__VALUE_reset << PU__WIDTH__VALUE_bp))
+#define SVP_PU_WIDTH_RESET ((uint32_t)PU__WIDTH__VALUE_reset << PU__WIDTH__VALUE_bp)
 #define SVP_PU_WIDTH_VALUE_SHIFT ((uint32_t)PU__WIDTH__VALUE_bp)
 #define SVP_PU_WIDTH_VALUE_MASK ((uint32_t)PU__WIDTH__VALUE_bm)
 #define SVP_PU_HEIGHT ((uint32_t)offsetof(pu_t, HEIGHT)) /* read/write */
-#define SVP_PU_HEIGHT_RESET (((uint32_t)PU__HEIGHT__VALUE_reset << PU__HEIGHT__VALUE_bp))
+#define SVP_PU_HEIGHT_RESET ((uint32_t)PU__HEIGHT__VALUE_reset << PU__HEIGHT__VALUE_bp)
 #define SVP_PU_HEIGHT_VALUE_SHIFT ((uint32_t)PU__HEIGHT__VALUE_bp)
 #define SVP_PU_HEIGHT_VALUE_MASK ((uint32_t)PU__HEIGHT__VALUE_bm)
 #define SVP_PU_STATUS ((uint32_t)offsetof(pu_t, STATUS)) /* read-only */
@@ -289,11 +289,11 @@
 #define SVP_PU_ERR_CLEAR_ERR_START_BUSY_SHIFT ((uint32_t)PU__ERR_CLEAR__ERR_START_BUSY_bp)
 #define SVP_PU_ERR_CLEAR_ERR_START_BUSY_MASK ((uint32_t)PU__ERR_CLEAR__ERR_START_BUSY_bm)
 #define SVP_PU_FRAME_COUNT ((uint32_t)offsetof(pu_t, FRAME_COUNT)) /* read-only */
-#define SVP_PU_FRAME_COUNT_RESET (((uint32_t)PU__FRAME_COUNT__VALUE_reset << PU__FRAME_COUNT__VALUE_bp))
+#define SVP_PU_FRAME_COUNT_RESET ((uint32_t)PU__FRAME_COUNT__VALUE_reset << PU__FRAME_COUNT__VALUE_bp)
 #define SVP_PU_LAST_CYCLES ((uint32_t)offsetof(pu_t, LAST_CYCLES)) /* read-only */
-#define SVP_PU_LAST_CYCLES_RESET (((uint32_t)PU__LAST_CYCLES__VALUE_reset << PU__LAST_CYCLES__VALUE_bp))
+#define SVP_PU_LAST_CYCLES_RESET ((uint32_t)PU__LAST_CYCLES__VALUE_reset << PU__LAST_CYCLES__VALUE_bp)
 #define SVP_PU_LAST_STALLS ((uint32_t)offsetof(pu_t, LAST_STALLS)) /* read-only */
-#define SVP_PU_LAST_STALLS_RESET (((uint32_t)PU__LAST_STALLS__VALUE_reset << PU__LAST_STALLS__VALUE_bp))
+#define SVP_PU_LAST_STALLS_RESET ((uint32_t)PU__LAST_STALLS__VALUE_reset << PU__LAST_STALLS__VALUE_bp)
 #define SVP_PU_CAPS ((uint32_t)offsetof(pu_t, CAPS)) /* read-only */
 #define SVP_PU_CAPS_RESET (((uint32_t)PU__CAPS__WINDOW_reset << PU__CAPS__WINDOW_bp) | ((uint32_t)PU__CAPS__RANGE_reset << PU__CAPS__RANGE_bp) | ((uint32_t)PU__CAPS__ARCH_reset << PU__CAPS__ARCH_bp))
 #define SVP_PU_CAPS_WINDOW_SHIFT ((uint32_t)PU__CAPS__WINDOW_bp)
@@ -313,25 +313,25 @@
 #define SVP_VGA_DISPLAY_ENABLE_SHIFT ((uint32_t)VGA__DISPLAY__ENABLE_bp)
 #define SVP_VGA_DISPLAY_ENABLE_MASK ((uint32_t)VGA__DISPLAY__ENABLE_bm)
 #define SVP_VGA_FRAME_COUNT ((uint32_t)offsetof(vga_t, FRAME_COUNT)) /* read-only */
-#define SVP_VGA_FRAME_COUNT_RESET (((uint32_t)VGA__FRAME_COUNT__VALUE_reset << VGA__FRAME_COUNT__VALUE_bp))
+#define SVP_VGA_FRAME_COUNT_RESET ((uint32_t)VGA__FRAME_COUNT__VALUE_reset << VGA__FRAME_COUNT__VALUE_bp)
 #define SVP_VGA_UNDERFLOWS ((uint32_t)offsetof(vga_t, UNDERFLOWS)) /* read-only */
-#define SVP_VGA_UNDERFLOWS_RESET (((uint32_t)VGA__UNDERFLOWS__VALUE_reset << VGA__UNDERFLOWS__VALUE_bp))
+#define SVP_VGA_UNDERFLOWS_RESET ((uint32_t)VGA__UNDERFLOWS__VALUE_reset << VGA__UNDERFLOWS__VALUE_bp)
 
 /* spare: offsets inside a block of this type, reset values, fields. */
 #define SVP_SPARE_CTRL ((uint32_t)offsetof(spare_t, CTRL)) /* read/write */
-#define SVP_SPARE_CTRL_RESET (((uint32_t)SPARE__CTRL__ENABLE_reset << SPARE__CTRL__ENABLE_bp))
+#define SVP_SPARE_CTRL_RESET ((uint32_t)SPARE__CTRL__ENABLE_reset << SPARE__CTRL__ENABLE_bp)
 #define SVP_SPARE_CTRL_ENABLE_SHIFT ((uint32_t)SPARE__CTRL__ENABLE_bp)
 #define SVP_SPARE_CTRL_ENABLE_MASK ((uint32_t)SPARE__CTRL__ENABLE_bm)
 #define SVP_SPARE_PERIOD ((uint32_t)offsetof(spare_t, PERIOD)) /* read/write */
-#define SVP_SPARE_PERIOD_RESET (((uint32_t)SPARE__PERIOD__CYCLES_reset << SPARE__PERIOD__CYCLES_bp))
+#define SVP_SPARE_PERIOD_RESET ((uint32_t)SPARE__PERIOD__CYCLES_reset << SPARE__PERIOD__CYCLES_bp)
 #define SVP_SPARE_PERIOD_CYCLES_SHIFT ((uint32_t)SPARE__PERIOD__CYCLES_bp)
 #define SVP_SPARE_PERIOD_CYCLES_MASK ((uint32_t)SPARE__PERIOD__CYCLES_bm)
 #define SVP_SPARE_WORDS ((uint32_t)offsetof(spare_t, WORDS)) /* read-only */
-#define SVP_SPARE_WORDS_RESET (((uint32_t)SPARE__WORDS__VALUE_reset << SPARE__WORDS__VALUE_bp))
+#define SVP_SPARE_WORDS_RESET ((uint32_t)SPARE__WORDS__VALUE_reset << SPARE__WORDS__VALUE_bp)
 #define SVP_SPARE_UNDERRUNS ((uint32_t)offsetof(spare_t, UNDERRUNS)) /* read-only */
-#define SVP_SPARE_UNDERRUNS_RESET (((uint32_t)SPARE__UNDERRUNS__VALUE_reset << SPARE__UNDERRUNS__VALUE_bp))
+#define SVP_SPARE_UNDERRUNS_RESET ((uint32_t)SPARE__UNDERRUNS__VALUE_reset << SPARE__UNDERRUNS__VALUE_bp)
 #define SVP_SPARE_OVERRUNS ((uint32_t)offsetof(spare_t, OVERRUNS)) /* read-only */
-#define SVP_SPARE_OVERRUNS_RESET (((uint32_t)SPARE__OVERRUNS__VALUE_reset << SPARE__OVERRUNS__VALUE_bp))
+#define SVP_SPARE_OVERRUNS_RESET ((uint32_t)SPARE__OVERRUNS__VALUE_reset << SPARE__OVERRUNS__VALUE_bp)
 
 /* irq_lines */
 #define SVP_IRQ_LINES_PU_DONE ((uint32_t)IRQ__PENDING__PU_DONE_bm)

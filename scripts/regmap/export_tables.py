@@ -112,7 +112,7 @@ def _c_reg(n, name, reg_node, fields, offset_expr, access):
     if offset_expr is not None:
         o.append(f"#define {name} {offset_expr} /* {access} */")
         parts = [f"((uint32_t){n.field(reg_node, f)}_reset << {n.field(reg_node, f)}_bp)" for f in reg_node.fields()]
-        o.append(f"#define {name}_RESET ({' | '.join(parts)})")
+        o.append(f"#define {name}_RESET {parts[0] if len(parts) == 1 else '(' + ' | '.join(parts) + ')'}")
     for f in fields:
         p = n.field(reg_node, f["node"])
         o.append(f"#define {name}_{f['name']}_SHIFT ((uint32_t){p}_bp)")

@@ -43,14 +43,15 @@ def _through_file(name, export):
 
 def markdown(m, root):
     blocks = "\n".join(f"| 0x{b['base']:05X} | `{b['name']}` | {b['type']} |" for b in m["blocks"])
-    volatile = ", ".join(f"`{b['name']}.{r['name']}`" if r["group"] is None else f"`{b['name']}.{r['group']}[n].{r['base_name']}`"
-                         for b in m["blocks"] for r in m["types"][b["type"]]["regs"] if r["volatile"] and not r["index"])
+    volatile = "; ".join(f"{t['name']} " + ", ".join(f"`{r['name']}`" if r["group"] is None else f"`{r['group']}[n].{r['base_name']}`"
+                                                   for r in t["regs"] if r["volatile"] and not r["index"])
+                         for t in m["types"].values() if any(r["volatile"] for r in t["regs"]))
     head = ["# Register map", "", f"<!-- {export_tables.HEADER} -->", "",
             f"Bare-metal window base 0x{m['mmio_base']:08X} (the HAL's volatile-pointer back end adds it); the virtual "
             f"platform's router decodes bus addresses from 0. Every block has 0x{m['block_size']:X} bytes. Register-map "
             f"version 0x{m['version']:08X}.", "",
             "*Volatile* registers are those the hardware writes (SystemRDL `hw = w`): the firmware runner synchronises "
-            f"SystemC time before reading them (docs/firmware.md). They are {volatile}.", "",
+            f"SystemC time before reading them (docs/firmware.md). By block type: {volatile}.", "",
             "The firmware's C header is `platform/generated/stereovp_regs.h` (over peakrdl-cheader's "
             f"`{CHEADER}`), the models' tables `platform/generated/regmap_gen.h`, the IP-XACT export "
             "`platform/generated/stereovp.xml`. Below, the map as peakrdl-markdown writes it.", "",
