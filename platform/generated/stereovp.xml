@@ -3,7 +3,7 @@
 <ipxact:component xmlns:ipxact="http://www.accellera.org/XMLSchema/IPXACT/1685-2014" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:schemaLocation="http://www.accellera.org/XMLSchema/IPXACT/1685-2014 http://www.accellera.org/XMLSchema/IPXACT/1685-2014/index.xsd">
   <ipxact:vendor>stereovp</ipxact:vendor>
   <ipxact:library>stereovp</ipxact:library>
-  <ipxact:name>$root</ipxact:name>
+  <ipxact:name>stereovp</ipxact:name>
   <ipxact:version>1.0</ipxact:version>
   <ipxact:memoryMaps>
     <ipxact:memoryMap>

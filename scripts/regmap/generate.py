@@ -41,11 +41,15 @@ def _through_file(name, export):
             return f.read()
 
 
+def _volatile_regs(t):
+    """The volatile registers of a block type, a group's once."""
+    return [f"`{r['name']}`" if r["group"] is None else f"`{r['group']}[n].{r['base_name']}`"
+            for r in t["regs"] if r["volatile"] and not r["index"]]
+
+
 def markdown(m, root):
     blocks = "\n".join(f"| 0x{b['base']:05X} | `{b['name']}` | {b['type']} |" for b in m["blocks"])
-    volatile = "; ".join(f"{t['name']} " + ", ".join(f"`{r['name']}`" if r["group"] is None else f"`{r['group']}[n].{r['base_name']}`"
-                                                   for r in t["regs"] if r["volatile"] and not r["index"])
-                         for t in m["types"].values() if any(r["volatile"] for r in t["regs"]))
+    volatile = "; ".join(f"{t['name']} " + ", ".join(_volatile_regs(t)) for t in m["types"].values() if _volatile_regs(t))
     head = ["# Register map", "", f"<!-- {export_tables.HEADER} -->", "",
             f"Bare-metal window base 0x{m['mmio_base']:08X} (the HAL's volatile-pointer back end adds it); the virtual "
             f"platform's router decodes bus addresses from 0. Every block has 0x{m['block_size']:X} bytes. Register-map "
@@ -56,7 +60,7 @@ def markdown(m, root):
             f"`{CHEADER}`), the models' tables `platform/generated/regmap_gen.h`, the IP-XACT export "
             "`platform/generated/stereovp.xml`. Below, the map as peakrdl-markdown writes it.", "",
             "| base | block | type |", "|---|---|---|", blocks, "", ""]
-    return "\n".join(head) + _through_file("register-map.md", lambda p: MarkdownExporter().export(root, p))
+    return "\n".join(head) + _through_file("register-map.md", lambda p: MarkdownExporter().export(root.top, p))
 
 
 def views(root, m):
@@ -65,7 +69,7 @@ def views(root, m):
 
     cheader = _through_file(CHEADER, lambda p: CHeaderExporter().export(root, p, std=CStandard.gnu11))
     ipxact = _through_file("stereovp.xml", lambda p: IPXACTExporter(
-        vendor="stereovp", library="stereovp", version=version).export(root, p))
+        vendor="stereovp", library="stereovp", version=version).export(root.top, p))
     return dict(zip(OUTPUTS, (export_tables.cxx_tables(m), cheader, export_tables.c_names(m, CHEADER), ipxact,
                               markdown(m, root))))
 
@@ -91,12 +95,13 @@ def main():
     try:
         root = regmap_model.compile_rdl(a.rdl)
         m = regmap_model.load(root)
+        texts = views(root, m)  # all of them before any is written
     except regmap_model.RDLCompileError:
-        return 1  # the compiler printed its messages
+        return 1  # the compiler (or an exporter, through it) printed its messages
     except regmap_model.MapError as e:
         print(f"generate: {a.rdl}: error: {e}", file=sys.stderr)
         return 1
-    for rel, text in views(root, m).items():
+    for rel, text in texts.items():
         write_if_changed(os.path.join(a.out, rel), text)
     if a.html:
         from peakrdl_html import HTMLExporter  # optional: only for the browsable pages
