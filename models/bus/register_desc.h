@@ -1,5 +1,5 @@
 #pragma once
-// The types of the generated register map (platform/regmap.json -> regmap_gen.h): plain constexpr
+// The types of the generated register map (platform/regmap.rdl -> platform/generated/regmap_gen.h): plain constexpr
 // descriptions that the models turn into Register objects (bus/register.h) and the firmware header
 // and docs are generated from alongside, so the three views cannot drift apart.
 #include <cstddef>
