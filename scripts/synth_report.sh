@@ -13,12 +13,12 @@ ARCHS=("$@")
 ABC_FAST_ARCHS=${ABC_FAST_ARCHS:-5}
 OUT=${SYNTH_OUT:-$ROOT/build-synth}
 mkdir -p "$OUT"
-SRC="rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cmp_node.v"
+SRC="rtl/pu/pu_arch.v rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cmp_node.v"
 
 for a in "${ARCHS[@]}"; do
   fast=""
   for f in $ABC_FAST_ARCHS; do [ "$f" = "$a" ] && fast="-fast"; done
-  sed -e "s|{SOURCES}|rtl/pu/arch/pu_arch$a.v $SRC|" -e "s|{TOP}|pu_arch$a|" -e "s|{ABC_FAST}|$fast|" \
+  sed -e "s|{SOURCES}|$SRC|" -e "s|{ARCH}|$a|" -e "s|{ABC_FAST}|$fast|" \
       -e "s|{STAT}|$OUT/arch$a.stat|" -e "s|{LTP}|$OUT/arch$a.ltp|" -e "s|{MEM}|$OUT/arch$a.mem|" scripts/yosys/synth_lut4.ys > "$OUT/arch$a.ys"
   echo "== arch $a (abc $fast -lut 4)" >&2
   t0=$(date +%s.%N)

@@ -1,9 +1,10 @@
 # The disparity processing unit: one Verilated library per architecture of the thesis (Table 4.1).
-#   stereovp_pu_arch<N>  ->  class Vpu_arch<N> (header Vpu_arch<N>.h), top module pu_arch<N>
+#   stereovp_pu_arch<N>  ->  class Vpu_arch<N> (header Vpu_arch<N>.h), top module pu_arch with ARCH = N
 # Single-threaded, no tracing (opt in with -DSTEREOVP_PU_TRACE=ON).
 option(STEREOVP_PU_TRACE "Verilate the PU with VCD tracing support" OFF)
 
 set(STEREOVP_PU_RTL
+  ${CMAKE_CURRENT_SOURCE_DIR}/pu_arch.v
   ${CMAKE_CURRENT_SOURCE_DIR}/stereo_pu.v
   ${CMAKE_CURRENT_SOURCE_DIR}/pu_linebuf.v
   ${CMAKE_CURRENT_SOURCE_DIR}/pu_cmp_node.v
@@ -20,12 +21,12 @@ foreach(arch 1 2 3 4 5)
   set(lib stereovp_pu_arch${arch})
   add_library(${lib} STATIC)
   verilate(${lib}
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/arch/pu_arch${arch}.v ${STEREOVP_PU_RTL}
-    TOP_MODULE pu_arch${arch}
+    SOURCES ${STEREOVP_PU_RTL}
+    TOP_MODULE pu_arch
     PREFIX Vpu_arch${arch}
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/Vpu_arch${arch}
     ${_pu_trace}
-    VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-fatal
+    VERILATOR_ARGS -GARCH=${arch} -O3 --x-assign fast --x-initial fast -Wall -Wno-fatal
     OPT_FAST -O3
     OPT_SLOW -O1
   )

@@ -3,11 +3,11 @@
 # (and for a small MAX_WIDTH, which exercises other pointer widths).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-src=(rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cmp_node.v)
+src=(rtl/pu/pu_arch.v rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cmp_node.v)
 for a in 1 2 3 4 5; do
   for params in "" "-GMAX_WIDTH=100"; do
     # shellcheck disable=SC2086
-    verilator --lint-only -Wall --top-module "pu_arch$a" $params "rtl/pu/arch/pu_arch$a.v" "${src[@]}"
+    verilator --lint-only -Wall --top-module pu_arch "-GARCH=$a" $params "${src[@]}"
   done
 done
 echo "lint_rtl: clean (arch 1..5)"

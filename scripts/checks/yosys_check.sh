@@ -5,14 +5,14 @@
 # The memory-based architectures must infer exactly two memories (left and right line buffer).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-src="rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cmp_node.v"
+src="rtl/pu/pu_arch.v rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cmp_node.v"
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 fail=0
 for a in 1 2 3 4 5; do
   # MAX_WIDTH only sizes the line buffers; a small one keeps the check to seconds.
-  if ! yosys -q -l "$log.$a" -p "read_verilog rtl/pu/arch/pu_arch$a.v $src; \
-      chparam -set MAX_WIDTH ${YOSYS_CHECK_MAX_WIDTH:-64} pu_arch$a; hierarchy -check -top pu_arch$a; \
+  if ! yosys -q -l "$log.$a" -p "read_verilog $src; \
+      chparam -set ARCH $a -set MAX_WIDTH ${YOSYS_CHECK_MAX_WIDTH:-64} pu_arch; hierarchy -check -top pu_arch; \
       proc; flatten; opt -fast; memory -nomap; check -assert; tee -o $log.$a.stat stat" > /dev/null; then
     echo "yosys_check: arch $a FAILED" >&2
     cat "$log.$a" >&2
