@@ -44,6 +44,7 @@ set(STEREOVP_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 # The block diagram, in build order: golden reference first, then RTL, the TLM models,
 # the board top and CLI, then tests and benchmarks.
+add_subdirectory(models/time)
 add_subdirectory(models/golden)
 add_subdirectory(models/camera)
 add_subdirectory(models/i2c)

@@ -2,5 +2,5 @@
 # descriptions come from the generated regmap_gen.h (platform/regmap.json, sw/CMakeLists.txt).
 add_library(stereovp_bus STATIC register.cpp router.cpp)
 target_include_directories(stereovp_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(stereovp_bus PUBLIC stereovp_systemc stereovp_regmap_headers)
+target_link_libraries(stereovp_bus PUBLIC stereovp_systemc stereovp_time_sc stereovp_regmap_headers)
 target_compile_options(stereovp_bus PRIVATE ${STEREOVP_WARNINGS})

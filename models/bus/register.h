@@ -22,10 +22,11 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "bus/register_desc.h"
+#include "time/time.h"
 
 namespace stereovp::bus {
 
-using ps_t = std::uint64_t;
+using timing::ps_t;
 
 class Register {
  public:

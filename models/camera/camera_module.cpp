@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "golden/errors.h"
+#include "time/sc_now.h"
 
 namespace stereovp::camera {
 
@@ -10,20 +11,16 @@ CameraModule::CameraModule(sc_core::sc_module_name name, const Config& cfg, Imag
     : sc_core::sc_module(name), cfg_(cfg), source_(source), sensor_(cfg.sensor) {
   clk_.hz = static_cast<uint64_t>(std::llround(cfg.pixclk_hz));
   clk_.phase_ps = cfg.phase_ps;
-  gate_ = [](uint64_t, mem::ps_t) { return Skip::kNone; };
+  gate_ = [](uint64_t, timing::ps_t) { return Skip::kNone; };
   SC_THREAD(run);
 }
 
 void CameraModule::attach(mem::AsyncFifo& fifo) {
-  const mem::Clock& w = fifo.clock(mem::AsyncFifo::kWrite);
+  const timing::Clock& w = fifo.clock(mem::AsyncFifo::kWrite);
   if (w.hz != clk_.hz || w.phase_ps != clk_.phase_ps)
     throw InputError(std::string(name()) + ": FIFO " + fifo.config().name + " is not written on this camera's PIXCLK");
   fifo.attach(mem::AsyncFifo::kWrite, &schedule_);
   fifo_ = &fifo;
-}
-
-mem::ps_t CameraModule::now_ps() const {
-  return static_cast<mem::ps_t>(sc_core::sc_time_stamp().value());  // SC_PS resolution
 }
 
 // Per-frame loss accounting from the FIFO's outcomes (a refused write is a lost word).
@@ -62,9 +59,9 @@ void CameraModule::run() {
 
 void CameraModule::run_body() {
   if (!fifo_) throw std::logic_error(std::string(name()) + ": not attached to a FIFO");
-  auto wait_until = [&](mem::ps_t t) {
-    const mem::ps_t now = now_ps();
-    if (t > now) wait(sc_core::sc_time(static_cast<double>(t - now), sc_core::SC_PS));
+  auto wait_until = [&](timing::ps_t t) {
+    const timing::ps_t now = timing::now_ps();
+    if (t > now) wait(timing::sc_ps(t - now));
   };
   uint64_t start = 0;  // PIXCLK edge of the frame's first row
   GrayLine line;
@@ -85,7 +82,7 @@ void CameraModule::run_body() {
     const uint64_t first_word = CameraInterface::word_edge(start + g.row_pixclks, 0, g.width / 2);
     schedule_.declare_until(first_word - 1);
     // Decide at FVAL, once the controller has decided everything before it.
-    const mem::ps_t t_start = clk_.edge(start);
+    const timing::ps_t t_start = clk_.edge(start);
     wait_until(t_start);
     while (controller_time_ && controller_time_() < t_start) wait(sc_core::sc_time(1, sc_core::SC_US));
     const Skip skip = gate_(frame, t_start);

@@ -19,6 +19,7 @@
 #include "camera/image_source.h"
 #include "fifo/async_fifo.h"
 #include "fifo/schedule.h"
+#include "time/time.h"
 
 namespace stereovp::camera {
 
@@ -38,7 +39,7 @@ class CameraModule : public sc_core::sc_module {
   struct Config {
     SensorOptions sensor;
     double pixclk_hz = 96e6;     // the board checks it equals what the registers give from XCLKIN
-    mem::ps_t phase_ps = 0;      // time of PIXCLK edge 0 = start of frame 0
+    timing::ps_t phase_ps = 0;      // time of PIXCLK edge 0 = start of frame 0
     unsigned lookahead_lines = 2;
   };
   SC_HAS_PROCESS(CameraModule);
@@ -50,18 +51,18 @@ class CameraModule : public sc_core::sc_module {
   // Asked at each frame start: capture frame `frame` (0-based count of frames started)?
   // Returns false to skip it; `why` says whether by design (no buffer) or because disabled.
   enum class Skip { kNone, kByDesign, kDisabled, kBadConfig };
-  void set_capture_gate(std::function<Skip(uint64_t frame, mem::ps_t t)> g) { gate_ = std::move(g); }
+  void set_capture_gate(std::function<Skip(uint64_t frame, timing::ps_t t)> g) { gate_ = std::move(g); }
   // Told at each frame's begin (ahead of time): FVAL rising and falling instants of frame n.
-  void set_frame_observer(std::function<void(uint64_t frame, mem::ps_t start, mem::ps_t end)> f) {
+  void set_frame_observer(std::function<void(uint64_t frame, timing::ps_t start, timing::ps_t end)> f) {
     observer_ = std::move(f);
   }
   // FVAL rising of the next frame not yet begun (no frame event can come before it).
-  mem::ps_t next_frame_start_ps() const { return clk_.edge(next_start_); }
+  timing::ps_t next_frame_start_ps() const { return clk_.edge(next_start_); }
   // Time up to which the memory controller has decided (the gate waits until it passed t).
-  void set_controller_time(std::function<mem::ps_t()> f) { controller_time_ = std::move(f); }
+  void set_controller_time(std::function<timing::ps_t()> f) { controller_time_ = std::move(f); }
   // Edge up to which the FIFO may ask for this camera's words (the controller's step limit).
   uint64_t horizon_edge() const { return schedule_.horizon(); }
-  const mem::Clock& pixclk() const { return clk_; }
+  const timing::Clock& pixclk() const { return clk_; }
   // Takes in the FIFO outcomes seen so far (per-frame loss accounting), then reports.
   const CameraStats& stats();
   const D5mGeometry& geometry() const { return sensor_.frame_geometry(); }
@@ -70,18 +71,16 @@ class CameraModule : public sc_core::sc_module {
   void run();  // the SC_THREAD: run_body() keeping an InputError (golden/errors.h)
   void run_body();
   void collect_outcomes();
-  mem::ps_t now_ps() const;
-
   Config cfg_;
   ImageSource& source_;
   D5mSensor sensor_;
   CameraInterface interface_;
-  mem::Clock clk_;
+  timing::Clock clk_;
   mem::QueuedSchedule schedule_;
   mem::AsyncFifo* fifo_ = nullptr;
-  std::function<Skip(uint64_t, mem::ps_t)> gate_;
-  std::function<mem::ps_t()> controller_time_;
-  std::function<void(uint64_t, mem::ps_t, mem::ps_t)> observer_;
+  std::function<Skip(uint64_t, timing::ps_t)> gate_;
+  std::function<timing::ps_t()> controller_time_;
+  std::function<void(uint64_t, timing::ps_t, timing::ps_t)> observer_;
   uint64_t next_start_ = 0;
   // Which captured frame each pushed word belongs to: (first seq, frame) per captured frame.
   std::deque<std::pair<uint64_t, uint64_t>> frame_seq_;

@@ -6,12 +6,15 @@
 #include <cstdlib>
 
 #include "golden/errors.h"
+#include "time/sc_now.h"
+
 namespace stereovp::cpu {
+
+using timing::now_ps;
+using timing::sc_ps;
 
 namespace {
 FirmwareRunner* g_current = nullptr;
-ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); }
-sc_core::sc_time ps(ps_t v) { return sc_core::sc_time(static_cast<double>(v), sc_core::SC_PS); }
 }  // namespace
 
 FirmwareRunner::FirmwareRunner(sc_core::sc_module_name name, Entry entry, const Config& cfg, irq::IrqController& irq)
@@ -200,7 +203,7 @@ std::uint32_t FirmwareRunner::wait_irq(std::uint32_t mask, std::uint32_t timeout
       // Wake at the next scheduled event as well: sc_event drops a later notification while an
       // earlier one is pending, so the event alone can miss it.
       const ps_t wake = std::min(deadline, irq_.next_event_after(now));
-      wait(ps(wake - now), irq_.event());
+      wait(sc_ps(wake - now), irq_.event());
       state_ = State::kRunning;
       qk_.reset();
     }
@@ -209,7 +212,7 @@ std::uint32_t FirmwareRunner::wait_irq(std::uint32_t mask, std::uint32_t timeout
 
 void FirmwareRunner::delay_us(std::uint32_t us) {
   const HalCall hal(*this);
-  qk_.inc(ps(ps_t(us) * 1000000));
+  qk_.inc(sc_ps(ps_t(us) * 1000000));
   if (qk_.need_sync()) sync();
 }
 

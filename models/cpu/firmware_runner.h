@@ -30,11 +30,12 @@
 #include <tlm_utils/tlm_quantumkeeper.h>
 
 #include "irq/irq_controller.h"
+#include "time/time.h"
 
 namespace stereovp::cpu {
 
-using ps_t = std::uint64_t;
-constexpr ps_t kNever = ~ps_t(0);
+using timing::kNever;
+using timing::ps_t;
 
 class FirmwareRunner : public sc_core::sc_module {
  public:

@@ -1,74 +1,14 @@
 #pragma once
-// Exact clock arithmetic in integer picoseconds (SystemC's default resolution). Edge k of a clock
-// of f Hz with phase p lies at p + floor(k * 1e12 / f): no accumulated rounding drift, so every
-// model (fast, reference, RTL co-simulation) sees the same edge times to the picosecond.
-#include <cstdint>
-#include <limits>
-#include <string>
+// The memory models' names for the time vocabulary of models/time (mem::ps_t, mem::Clock, ...):
+// the fifo, sram, memctrl and board code keep using them unqualified in namespace mem.
+#include "time/time.h"
 
 namespace stereovp::mem {
 
-using ps_t = std::uint64_t;
-constexpr ps_t kPsPerSecond = 1000000000000ULL;
-constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
-
-struct Clock {
-  std::uint64_t hz = 50000000;  // frequency in Hz (integer: 0.1 MHz steps and 25.175 MHz are exact)
-  ps_t phase_ps = 0;            // time of edge 0
-
-  static Clock mhz(double f_mhz, ps_t phase = 0);
-
-  // Time of rising edge k.
-  ps_t edge(std::uint64_t k) const {
-    // k*1e12/hz without 128-bit division: k = q*hz + r, 1e12 = a*hz + b, so
-    // floor(k*1e12/hz) = q*1e12 + r*a + floor(r*b/hz), every term in 64 bits for hz < 2^32.
-    if (hz >= (1ull << 32))
-      return phase_ps + static_cast<ps_t>((static_cast<unsigned __int128>(k) * kPsPerSecond) / hz);
-    const std::uint64_t q = k / hz, r = k % hz, a = kPsPerSecond / hz, b = kPsPerSecond % hz;
-    return phase_ps + q * kPsPerSecond + r * a + (r * b) / hz;
-  }
-  // Index of the first edge at or after time t.
-  std::uint64_t at_or_after(ps_t t) const {
-    if (t <= phase_ps) return 0;
-    // ceil(d * hz / 1e12); in 64 bits (a division by a constant) unless the product overflows.
-    std::uint64_t m = 0;
-    if (!__builtin_mul_overflow(t - phase_ps, hz, &m) && m <= kNever - kPsPerSecond)
-      return (m + kPsPerSecond - 1) / kPsPerSecond;
-    const unsigned __int128 d = t - phase_ps;
-    return static_cast<std::uint64_t>((d * hz + kPsPerSecond - 1) / kPsPerSecond);
-  }
-  // Index of the first edge strictly after time t.
-  std::uint64_t after(ps_t t) const { return at_or_after(t + 1); }
-  double period_ns() const { return 1e9 / static_cast<double>(hz); }
-  double mhz_value() const { return static_cast<double>(hz) / 1e6; }
-};
-
-// Clock::edge with its divisions by hz done once, for the hot paths (FIFO flags, PU driver):
-// the same value bit for bit (tests/fifo compares them). Built from a clock that no longer changes.
-class EdgeCalc {
- public:
-  EdgeCalc() = default;
-  explicit EdgeCalc(const Clock& c)
-      : c_(c), a_(c.hz ? kPsPerSecond / c.hz : 0), b_(c.hz ? kPsPerSecond % c.hz : 0),
-        fast_(c.hz != 0 && c.hz < (1ull << 32)) {}
-  ps_t edge(std::uint64_t k) const {
-    // Clock::edge with q = 0, r = k (k < hz): k * a < 1e12 and k * b < 2^64.
-    if (fast_ && k < c_.hz) return c_.phase_ps + k * a_ + (b_ ? (k * b_) / c_.hz : 0);
-    return c_.edge(k);
-  }
-  const Clock& clock() const { return c_; }
-
- private:
-  Clock c_;
-  std::uint64_t a_ = 0, b_ = 0;
-  bool fast_ = false;
-};
-
-inline Clock Clock::mhz(double f_mhz, ps_t phase) {
-  Clock c;
-  c.hz = static_cast<std::uint64_t>(f_mhz * 1e6 + 0.5);
-  c.phase_ps = phase;
-  return c;
-}
+using timing::Clock;
+using timing::EdgeCalc;
+using timing::kNever;
+using timing::kPsPerSecond;
+using timing::ps_t;
 
 }  // namespace stereovp::mem

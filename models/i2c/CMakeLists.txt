@@ -6,5 +6,5 @@ add_library(stereovp_i2c STATIC
   i2c_master.cpp
 )
 target_include_directories(stereovp_i2c PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(stereovp_i2c PUBLIC stereovp_camera stereovp_regmap_headers)
+target_link_libraries(stereovp_i2c PUBLIC stereovp_camera stereovp_time stereovp_regmap_headers)
 target_compile_options(stereovp_i2c PRIVATE ${STEREOVP_WARNINGS})

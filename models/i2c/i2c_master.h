@@ -37,10 +37,11 @@
 #include "i2c/i2c_bus.h"
 
 #include "regmap_gen.h"
+#include "time/time.h"
 
 namespace stereovp::i2c {
 
-using ps_t = uint64_t;
+using timing::ps_t;
 
 namespace bits {
 // The register map's field masks (platform/regmap.json, block type "i2c").

@@ -3,8 +3,11 @@
 #include <algorithm>
 
 #include "regmap_gen.h"
+#include "time/sc_now.h"
 
 namespace stereovp::irq {
+
+using timing::now_ps;
 
 IrqController::IrqController(sc_core::sc_module_name name)
     : sc_module(name), block_("regs", regmap::kType_irq) {
@@ -46,7 +49,7 @@ void IrqController::raise(int line, ps_t t) {
   ++stats_.raised.at(static_cast<std::size_t>(line));
   scheduled_.emplace(t, line);
   const ps_t now = now_ps();
-  if (t > now) event_.notify(sc_core::sc_time(static_cast<double>(t - now), sc_core::SC_PS));
+  if (t > now) event_.notify(timing::sc_ps(t - now));
   else event_.notify(sc_core::SC_ZERO_TIME);
 }
 

@@ -16,11 +16,12 @@
 #include <systemc>
 
 #include "bus/register.h"
+#include "time/time.h"
 
 namespace stereovp::irq {
 
-using ps_t = std::uint64_t;
-constexpr ps_t kNever = ~ps_t(0);
+using timing::kNever;
+using timing::ps_t;
 constexpr int kLines = 32;
 
 class IrqController : public sc_core::sc_module {
@@ -55,7 +56,6 @@ class IrqController : public sc_core::sc_module {
 
  private:
   void apply_until(ps_t t);
-  static ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); }
 
   bus::RegisterBlock block_;
   std::multimap<ps_t, int> scheduled_;

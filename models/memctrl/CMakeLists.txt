@@ -7,5 +7,5 @@ target_link_libraries(stereovp_memctrl PUBLIC stereovp_fifo nlohmann_json::nlohm
 target_compile_options(stereovp_memctrl PRIVATE ${STEREOVP_WARNINGS})
 
 add_library(stereovp_memctrl_tlm STATIC memctrl.cpp)
-target_link_libraries(stereovp_memctrl_tlm PUBLIC stereovp_memctrl stereovp_sram stereovp_systemc)
+target_link_libraries(stereovp_memctrl_tlm PUBLIC stereovp_memctrl stereovp_sram stereovp_time_sc)
 target_compile_options(stereovp_memctrl_tlm PRIVATE ${STEREOVP_WARNINGS})

@@ -1,9 +1,11 @@
 #include "memctrl/memctrl.h"
 
-#include "golden/errors.h"
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+
+#include "golden/errors.h"
+#include "time/sc_now.h"
 
 namespace stereovp::mem {
 
@@ -21,23 +23,22 @@ void MemCtrl::thread() {
 void MemCtrl::thread_body() {
   const Clock& clk = engine_.config().clk;
   // SystemC time moves only while this thread waits: read it again after each wait().
-  auto time_now = [] { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); };  // SC_PS resolution
-  ps_t now = time_now();
+  ps_t now = timing::now_ps();
   for (;;) {
     const ps_t t0 = clk_edges_.edge(engine_.cycle());
     if (t0 > now + quantum_) {
-      wait(sc_core::sc_time(static_cast<double>(t0 - now), sc_core::SC_PS));
+      wait(timing::sc_ps(t0 - now));
       ++waits_;
-      now = time_now();
+      now = timing::now_ps();
     }
     if (engine_.cycle() >= end_cycle_) return;
     const std::uint64_t limit = step_limit_ ? std::min(end_cycle_, step_limit_()) : end_cycle_;
     if (limit <= engine_.cycle()) {
       // A producer/consumer has not declared past this cycle yet: let simulated time move on
       // (it declares as time passes) instead of deciding beyond what is known.
-      wait(sc_core::sc_time(static_cast<double>(std::max<ps_t>(clk.edge(1) - clk.edge(0), 1000000)), sc_core::SC_PS));
+      wait(timing::sc_ps(std::max<ps_t>(clk.edge(1) - clk.edge(0), 1000000)));
       ++waits_;
-      now = time_now();
+      now = timing::now_ps();
       continue;
     }
     engine_.step(limit);

@@ -1,6 +1,8 @@
 #include "pu/pu_module.h"
 
 #include "golden/errors.h"
+#include "time/sc_now.h"
+
 namespace stereovp::pu {
 
 PuModule::PuModule(sc_core::sc_module_name name, const PuFifoDriver::Config& cfg, mem::AsyncFifo* left,
@@ -10,9 +12,9 @@ PuModule::PuModule(sc_core::sc_module_name name, const PuFifoDriver::Config& cfg
     if (observer_) observer_(f);
     // The driver may run ahead of SystemC time (it is clocked from the controller's decisions):
     // the event fires at the edge the core set done.
-    const mem::ps_t t = driver_.config().clk.edge(f.done_edge);
-    const mem::ps_t now = static_cast<mem::ps_t>(sc_core::sc_time_stamp().value());
-    frame_done_.notify(t > now ? sc_core::sc_time(static_cast<double>(t - now), sc_core::SC_PS) : sc_core::SC_ZERO_TIME);
+    const timing::ps_t t = driver_.config().clk.edge(f.done_edge);
+    const timing::ps_t now = timing::now_ps();
+    frame_done_.notify(t > now ? timing::sc_ps(t - now) : sc_core::SC_ZERO_TIME);
   });
   SC_THREAD(run);
 }

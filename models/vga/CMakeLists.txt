@@ -8,5 +8,5 @@ target_include_directories(stereovp_vga SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(stereovp_vga PRIVATE ${STEREOVP_WARNINGS})
 
 add_library(stereovp_vga_sc STATIC vga_module.cpp)
-target_link_libraries(stereovp_vga_sc PUBLIC stereovp_vga stereovp_systemc)
+target_link_libraries(stereovp_vga_sc PUBLIC stereovp_vga stereovp_time_sc)
 target_compile_options(stereovp_vga_sc PRIVATE ${STEREOVP_WARNINGS})

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "golden/errors.h"
+#include "time/sc_now.h"
 
 namespace stereovp::vga {
 
@@ -22,8 +23,8 @@ void VgaModule::validate(const VgaModuleConfig& c) {
 
 VgaModule::VgaModule(sc_core::sc_module_name name, const VgaModuleConfig& cfg)
     : sc_core::sc_module(name), cfg_(cfg), scanout_((validate(cfg), cfg.scanout)) {
-  if (sc_core::sc_get_time_resolution() > sc_core::sc_time(1, sc_core::SC_PS))
-    throw std::logic_error("vga: the pixel-clock edges need a SystemC time resolution of 1 ps or finer");
+  if (sc_core::sc_get_time_resolution() != sc_core::sc_time(1, sc_core::SC_PS))
+    throw std::logic_error("vga: the pixel-clock edges need SystemC's time resolution of 1 ps (timing::now_ps)");
   // Declared from the start, so a producer or controller running first at time 0 finds a horizon.
   scanout_.declare_through_line(cfg_.lookahead_lines);
   SC_THREAD(run);
@@ -34,22 +35,18 @@ void VgaModule::attach(mem::AsyncFifo& fifo) {
   fifo_ = &fifo;
 }
 
-ps_t VgaModule::now_ps() const {
-  return static_cast<ps_t>(sc_core::sc_time_stamp() / sc_core::sc_time(1, sc_core::SC_PS));
-}
-
 void VgaModule::run() {
   run_keeping_input_errors([this] { run_body(); });
 }
 
 void VgaModule::run_body() {
   const VgaTiming& t = scanout_.timing();
-  const mem::Clock& clk = t.clock();
+  const timing::Clock& clk = t.clock();
   const std::uint64_t s = t.config().start_edge;
   constexpr std::uint64_t kL = VgaTiming::kHTotal, kF = VgaTiming::kVTotal, kEnd = VgaTiming::kVActive;
   auto line_time = [&](std::uint64_t n) { return clk.edge(s + n * kL); };  // start of absolute line n
   for (;;) {
-    const ps_t now = now_ps();
+    const ps_t now = timing::now_ps();
     ++wakes_;
     const std::uint64_t k = clk.at_or_after(now);
     std::uint64_t line = k <= s ? 0 : (k - s) / kL;  // absolute line holding edge k
@@ -74,7 +71,7 @@ void VgaModule::run_body() {
     std::uint64_t b = line / kF * kF + kEnd;
     if (b < line) b += kF;
     const ps_t next = line_time(std::min(a, b));
-    wait(sc_core::sc_time(static_cast<double>(next - now), sc_core::SC_PS));
+    wait(timing::sc_ps(next - now));
   }
 }
 

@@ -53,15 +53,12 @@ class VgaModule : public sc_core::sc_module {
  private:
   void run();  // the SC_THREAD: run_body() keeping an InputError (golden/errors.h)
   void run_body();
-  ps_t now_ps() const;
-
   VgaModuleConfig cfg_;
   VgaScanout scanout_;
   mem::AsyncFifo* fifo_ = nullptr;
   sc_core::sc_event frame_event_;
   std::uint64_t wakes_ = 0;
   std::uint64_t signalled_ = 0;  // frames signalled through frame_event_
-  ps_t res_ps_ = 1;
 };
 
 }  // namespace stereovp::vga

@@ -138,7 +138,7 @@ void VgaScanout::build_luts() {
 }
 
 void VgaScanout::attach_to(mem::AsyncFifo& fifo) {
-  const mem::Clock& rc = fifo.clock(mem::AsyncFifo::kRead);
+  const timing::Clock& rc = fifo.clock(mem::AsyncFifo::kRead);
   if (rc.hz != timing_.clock().hz || rc.phase_ps != timing_.clock().phase_ps)
     throw InputError("vga: FIFO '" + fifo.config().name + "' read clock (" + std::to_string(rc.hz) + " Hz, phase " +
                      std::to_string(rc.phase_ps) + " ps) is not the pixel clock (" +
@@ -168,7 +168,7 @@ void VgaScanout::declare_through_line(std::uint64_t n) {
 
 void VgaScanout::declare_all() {
   declared_ = true;
-  horizon_ = mem::kNever;
+  horizon_ = timing::kNever;
 }
 
 void VgaScanout::end_after_frames(std::uint64_t n) {
@@ -193,15 +193,15 @@ void VgaScanout::set_frames(std::uint64_t n) {
 
 std::uint64_t VgaScanout::next_request(std::uint64_t e) {
   const std::uint64_t c = timing_.next_word_edge(e);
-  if (cfg_.frames != 0 && c >= end_edge_) return mem::kNever;
+  if (cfg_.frames != 0 && c >= end_edge_) return timing::kNever;
   if (!declared_ || c > horizon_) return mem::kNotYetKnown;
   return c;
 }
 
 std::uint64_t VgaScanout::horizon() const {
   if (!declared_) return 0;
-  if (horizon_ == mem::kNever) return mem::kNever;
-  if (cfg_.frames != 0 && horizon_ >= last_read_edge_) return mem::kNever;
+  if (horizon_ == timing::kNever) return timing::kNever;
+  if (cfg_.frames != 0 && horizon_ >= last_read_edge_) return timing::kNever;
   return horizon_;
 }
 

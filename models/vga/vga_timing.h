@@ -12,11 +12,11 @@
 // video are intervals of time computed from these edges; nothing here is evaluated per pixel.
 #include <cstdint>
 
-#include "fifo/clock.h"
+#include "time/time.h"
 
 namespace stereovp::vga {
 
-using mem::ps_t;
+using timing::ps_t;
 
 // Half-open time interval [begin_ps, end_ps).
 struct Interval {
@@ -70,7 +70,7 @@ class VgaTiming {
   static TimingConfig config_mhz(double f_mhz, ps_t phase_ps = 0, std::uint64_t start_edge = 0);
 
   const TimingConfig& config() const { return cfg_; }
-  const mem::Clock& clock() const { return clk_; }
+  const timing::Clock& clock() const { return clk_; }
 
   // Pixel-clock edge that starts pixel (f, l, p); std::out_of_range if l >= 525 or p >= 800.
   std::uint64_t edge(std::uint64_t f, unsigned l, unsigned p) const;
@@ -107,7 +107,7 @@ class VgaTiming {
 
  private:
   TimingConfig cfg_;
-  mem::Clock clk_;
+  timing::Clock clk_;
 };
 
 }  // namespace stereovp::vga

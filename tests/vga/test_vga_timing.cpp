@@ -10,7 +10,7 @@
 #include "vga/vga_timing.h"
 
 using namespace stereovp::vga;
-using stereovp::mem::kPsPerSecond;
+using stereovp::timing::kPsPerSecond;
 
 namespace {
 
