@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "pu/pu_model_core.h"
+#include "pu/pu_cores.h"
 
 namespace stereovp::pu {
 
 using mem::AsyncFifo;
-using mem::ps_t;
+using timing::ps_t;
 
 // The PU's side of one FIFO, as the FIFO sees it: the accesses the driver has logged, handed out
 // in order; more are simulated on demand.
@@ -18,7 +18,7 @@ class PuFifoDriver::Side : public mem::SideSchedule {
   std::uint64_t next_request(std::uint64_t e) override {
     // Accesses simulated ahead (edges >= next_edge_) are not published yet.
     if (!visible()) d_.advance();
-    if (!visible()) return d_.frame_limit_ && d_.started_ >= d_.frame_limit_ && !d_.running_ ? mem::kNever
+    if (!visible()) return d_.frame_limit_ && d_.started_ >= d_.frame_limit_ && !d_.running_ ? timing::kNever
                                                                                           : mem::kNotYetKnown;
     if (front().edge < e) throw std::logic_error(std::string("PU driver: ") + name_ + " access went backwards");
     return front().edge;

@@ -27,7 +27,8 @@
 #include <vector>
 
 #include "fifo/async_fifo.h"
-#include "pu/pu_rtl_direct.h"
+#include "time/time.h"
+#include "pu/pu_core.h"
 
 namespace stereovp::pu {
 
@@ -43,7 +44,7 @@ class PuFifoDriver {
   struct Config {
     int arch = 5;
     std::string core = "model";  // "rtl" | "model"
-    mem::Clock clk = mem::Clock::mhz(10.0);
+    timing::Clock clk = timing::Clock::mhz(10.0);
     int width = 640, height = 480, threshold = 10;
     bool run_ahead = true;  // off: every edge at the controller's pace (the reference behaviour)
   };
@@ -55,7 +56,7 @@ class PuFifoDriver {
   // times < final_ps() have been made). The default, the three FIFOs' last controller accesses,
   // is only a lower bound: a board sets the controller's decision time, or the PU may be asked
   // for accesses it cannot compute yet (the FIFO then throws rather than guess).
-  void set_controller_final(std::function<mem::ps_t()> f) { controller_final_ = std::move(f); }
+  void set_controller_final(std::function<timing::ps_t()> f) { controller_final_ = std::move(f); }
   // Asked at each PU edge while the core is idle: may frame number n start at this edge?
   // (The platform answers from its frame-buffer bookkeeping.) Default: always.
   void set_start_gate(std::function<bool(uint64_t edge, uint64_t frame)> g) { start_gate_ = std::move(g); }
@@ -109,11 +110,11 @@ class PuFifoDriver {
   void finish_frame(const PuFrameRecord& r);
 
   Config cfg_;
-  mem::EdgeCalc edge_;  // cfg_.clk (fixed)
+  timing::EdgeCalc edge_;  // cfg_.clk (fixed)
   mem::AsyncFifo *left_, *right_, *out_;
   std::unique_ptr<PuCore> core_;
   std::unique_ptr<Side> left_side_, right_side_, out_side_;
-  std::function<mem::ps_t()> controller_final_;
+  std::function<timing::ps_t()> controller_final_;
   std::function<bool(uint64_t, uint64_t)> start_gate_;
   std::function<void(const PuFrameRecord&)> frame_done_;
   std::function<FrameParams(uint64_t, uint64_t)> frame_params_;
@@ -134,7 +135,7 @@ class PuFifoDriver {
   // The controller side's counts as last looked up (empty_at/full_at): a lower bound of the current.
   uint64_t l_writes_seen_ = 0, r_writes_seen_ = 0, o_reads_seen_ = 0;
   bool have_memo_ = false;  // safe_edge_limit(): the last controller time and its limit
-  mem::ps_t final_memo_ = 0;
+  timing::ps_t final_memo_ = 0;
   uint64_t limit_memo_ = 0;
   PuInputs in_;
   bool running_ = false, start_high_ = false, in_advance_ = false;

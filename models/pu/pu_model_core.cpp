@@ -3,8 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "golden/arch.h"
-
 namespace stereovp::pu {
 
 namespace {
@@ -12,8 +10,7 @@ constexpr int kPipe = 4;  // stereo_pu.v PIPE: linebuf column, window, key, disp
 }
 
 PuModelCore::PuModelCore(int arch) : arch_(arch) {
-  if (arch < 1 || arch > 5) throw std::invalid_argument("PU arch must be 1..5, got " + std::to_string(arch));
-  const auto& a = golden::arch_spec(arch);
+  const golden::ArchSpec& a = pu_arch_spec(arch);
   window_ = a.window;
   range_ = a.range;
   r_ = (window_ - 1) / 2;
@@ -140,12 +137,6 @@ void PuModelCore::clock() { edge(); }
   } else {
     ++xo_;
   }
-}
-
-std::unique_ptr<PuCore> make_pu_core(int arch, const std::string& core) {
-  if (core == "rtl") return make_pu_core(arch);
-  if (core == "model") return std::make_unique<PuModelCore>(arch);
-  throw std::invalid_argument("PU core must be 'rtl' or 'model', got '" + core + "'");
 }
 
 }  // namespace stereovp::pu

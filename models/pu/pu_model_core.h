@@ -6,11 +6,13 @@
 // it at the step the RTL packs it, when the pixel (x + r, y + r) it depends on has always been
 // consumed. So for any pattern of empty/full inputs, the pins -- and hence timing, stalls and
 // images -- are identical to the RTL's (tests/pu/test_pu_model_core.cpp checks that cycle by
-// cycle), at a fraction of the cost.
+// cycle), at a fraction of the cost. Needs neither Verilator nor SystemC (target stereovp_pu_model);
+// its window and range come from golden's architecture table.
 #include <memory>
+#include <string>
 
 #include "golden/pixel_stream_matcher.h"
-#include "pu/pu_rtl_direct.h"
+#include "pu/pu_core.h"
 
 namespace stereovp::pu {
 
@@ -44,8 +46,5 @@ class PuModelCore final : public PuCore {
   std::unique_ptr<golden::PixelStreamMatcher> matcher_;
   int matcher_width_ = -1, matcher_height_ = -1, matcher_threshold_ = -1;
 };
-
-// make_pu_core() for either implementation: "rtl" (Verilated) or "model" (this class).
-std::unique_ptr<PuCore> make_pu_core(int arch, const std::string& core);
 
 }  // namespace stereovp::pu

@@ -1,198 +1,13 @@
-// Verilated headers first: nothing SystemC-related may precede them.
-#include "Vpu_arch1.h"
-#include "Vpu_arch2.h"
-#include "Vpu_arch3.h"
-#include "Vpu_arch4.h"
-#include "Vpu_arch5.h"
-#include "verilated.h"
-#ifdef STEREOVP_PU_TRACE
-#include "verilated_vcd_c.h"
-#endif
-
 #include "pu/pu_rtl_direct.h"
 
 #include <stdexcept>
 #include <string>
 
+#include "pu/pu_rtl_core.h"
+
 namespace stereovp::pu {
 
-namespace {
-
-struct ArchGeom {
-  int window;
-  int range;
-};
-
-ArchGeom geom(int arch) {
-  switch (arch) {
-    case 1:
-    case 2: return {3, 32};
-    case 3:
-    case 4: return {3, 64};
-    case 5: return {5, 64};
-    default: throw std::invalid_argument("PU arch must be 1..5, got " + std::to_string(arch));
-  }
-}
-
-template <class V>
-class PuCoreImpl final : public PuCore {
- public:
-  explicit PuCoreImpl(int arch) : arch_(arch), ctx_(std::make_unique<VerilatedContext>()) {
-    ctx_->randReset(0);
-    m_ = std::make_unique<V>(ctx_.get(), "pu");
-    m_->clk = 0;
-    m_->eval();
-  }
-  ~PuCoreImpl() override {
-#ifdef STEREOVP_PU_TRACE
-    if (tfp_) tfp_->close();
-#endif
-    m_->final();
-  }
-
-  void set_inputs(const PuInputs& in) override {
-    m_->rst = in.rst;
-    m_->start = in.start;
-    m_->width = in.width;
-    m_->height = in.height;
-    m_->threshold = in.threshold;
-    m_->l_empty = in.l_empty;
-    m_->l_rdata = in.l_rdata;
-    m_->r_empty = in.r_empty;
-    m_->r_rdata = in.r_rdata;
-    m_->o_full = in.o_full;
-    m_->eval();
-  }
-
-  PuOutputs outputs() const override {
-    PuOutputs o;
-    o.busy = m_->busy;
-    o.done = m_->done;
-    o.frame_count = m_->frame_count;
-    o.stall_count = m_->stall_count;
-    o.l_rinc = m_->l_rinc;
-    o.r_rinc = m_->r_rinc;
-    o.o_winc = m_->o_winc;
-    o.o_wdata = m_->o_wdata;
-    return o;
-  }
-
-  void clock() override {
-    m_->clk = 1;
-    m_->eval();
-#ifdef STEREOVP_PU_TRACE
-    if (tfp_) tfp_->dump(2 * ticks_ + 1);
-#endif
-    // Back to clk low; the falling edge has no logic, so it is settled by the next set_inputs()
-    // (one eval per half cycle saved) unless a trace wants to see it.
-    m_->clk = 0;
-#ifdef STEREOVP_PU_TRACE
-    if (tfp_) {
-      m_->eval();
-      tfp_->dump(2 * ticks_ + 2);
-    }
-#endif
-    ++ticks_;
-  }
-
-  PuOutputs step(const PuInputs& in) override {  // PuCore::step without the virtual calls
-    set_inputs(in);
-    const PuOutputs o = outputs();
-    clock();
-    return o;
-  }
-
-  int arch() const override { return arch_; }
-
-  // stereo_pu.v: every register is written only under rst, init (start & ~busy), en (needs
-  // stepping), push (l_rinc: needs en), or, in the sequencing block, stepping or pend (busy).
-  // So with rst and start low and busy low an edge holds every register, and the outputs are
-  // registers or terms of stepping/pend; only a trace would show the edge.
-  bool idle_edges_are_noops() const override {
-#ifdef STEREOVP_PU_TRACE
-    if (tfp_) return false;
-#endif
-    return true;
-  }
-
-  bool open_trace(const std::string& vcd_path) override {
-#ifdef STEREOVP_PU_TRACE
-    ctx_->traceEverOn(true);
-    tfp_ = std::make_unique<VerilatedVcdC>();
-    m_->trace(tfp_.get(), 99);
-    tfp_->open(vcd_path.c_str());
-    return true;
-#else
-    (void)vcd_path;
-    return false;
-#endif
-  }
-
- private:
-  int arch_;
-  std::unique_ptr<VerilatedContext> ctx_;
-  std::unique_ptr<V> m_;
-  uint64_t ticks_ = 0;
-#ifdef STEREOVP_PU_TRACE
-  std::unique_ptr<VerilatedVcdC> tfp_;
-#endif
-};
-
-}  // namespace
-
-std::unique_ptr<PuCore> make_pu_core(int arch) {
-  switch (arch) {
-    case 1: return std::make_unique<PuCoreImpl<Vpu_arch1>>(1);
-    case 2: return std::make_unique<PuCoreImpl<Vpu_arch2>>(2);
-    case 3: return std::make_unique<PuCoreImpl<Vpu_arch3>>(3);
-    case 4: return std::make_unique<PuCoreImpl<Vpu_arch4>>(4);
-    case 5: return std::make_unique<PuCoreImpl<Vpu_arch5>>(5);
-    default: throw std::invalid_argument("PU arch must be 1..5, got " + std::to_string(arch));
-  }
-}
-
-int pu_latency(int arch, int width) {
-  const int r = (geom(arch).window - 1) / 2;
-  return r * width + r + 4;
-}
-
-uint64_t pu_frame_cycles(int arch, int width, int height) {
-  return uint64_t(width) * uint64_t(height) + uint64_t(pu_latency(arch, width)) + 2;
-}
-
-std::vector<uint32_t> pack_words(const cv::Mat& gray) {
-  if (gray.type() != CV_8UC1) throw std::invalid_argument("pack_words: CV_8UC1 image expected");
-  const int wpl = (gray.cols + 3) / 4;
-  std::vector<uint32_t> words(size_t(wpl) * size_t(gray.rows), 0u);
-  for (int y = 0; y < gray.rows; ++y) {
-    const uint8_t* row = gray.ptr<uint8_t>(y);
-    uint32_t* w = &words[size_t(y) * size_t(wpl)];
-    for (int x = 0; x < gray.cols; ++x) w[x >> 2] |= uint32_t(row[x]) << (8 * (x & 3));
-  }
-  return words;
-}
-
-cv::Mat unpack_words(const std::vector<uint32_t>& words, int width, int height) {
-  const int wpl = (width + 3) / 4;
-  if (words.size() != size_t(wpl) * size_t(height))
-    throw std::runtime_error("PU output: " + std::to_string(words.size()) + " words, expected " +
-                             std::to_string(size_t(wpl) * size_t(height)));
-  cv::Mat out(height, width, CV_8UC1);
-  for (int y = 0; y < height; ++y) {
-    uint8_t* row = out.ptr<uint8_t>(y);
-    const uint32_t* w = &words[size_t(y) * size_t(wpl)];
-    for (int x = 0; x < wpl * 4; ++x) {
-      const uint8_t b = uint8_t(w[x >> 2] >> (8 * (x & 3)));
-      if (x < width)
-        row[x] = b;
-      else if (b != 0)
-        throw std::runtime_error("PU output: nonzero padding byte in line " + std::to_string(y));
-    }
-  }
-  return out;
-}
-
-PuRtlDirect::PuRtlDirect(int arch) : core_(make_pu_core(arch)) { reset(); }
+PuRtlDirect::PuRtlDirect(int arch) : core_(make_rtl_pu_core(arch)) { reset(); }
 PuRtlDirect::~PuRtlDirect() = default;
 
 void PuRtlDirect::reset(int n) {
@@ -212,7 +27,7 @@ void PuRtlDirect::set_stalls(std::optional<StallConfig> cfg) {
 }
 
 void PuRtlDirect::start_frame(const cv::Mat& left, const cv::Mat& right, int threshold) {
-  const ArchGeom g = geom(arch());
+  const golden::ArchSpec& g = pu_arch_spec(arch());
   if (left.type() != CV_8UC1 || right.type() != CV_8UC1)
     throw std::invalid_argument("PU input images must be CV_8UC1 (camera gray)");
   if (left.size() != right.size()) throw std::invalid_argument("PU input images differ in size");

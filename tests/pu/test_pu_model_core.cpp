@@ -6,6 +6,7 @@
 #include <random>
 
 #include "golden/matcher.h"
+#include "pu/pu_cores.h"
 #include "pu/pu_model_core.h"
 #include "test_images.h"
 
