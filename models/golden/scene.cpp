@@ -78,25 +78,15 @@ Texture make_texture(Rng& rng, int w, int h) {
   return t;
 }
 
-}  // namespace
-
-Scene make_scene(const SceneParams& params) {
-  if (params.width < 16 || params.height < 16 || params.width > 8192 || params.height > 8192)
-    throw InputError("scene size " + std::to_string(params.width) + "x" + std::to_string(params.height) +
-                     " is outside 16x16 .. 8192x8192");
-  if (params.range < 2 || params.range > 128)
-    throw InputError("scene disparity range " + std::to_string(params.range) + " is outside 2..128");
-  const int W = params.width, H = params.height, D = params.range;
-  Rng rng{params.seed * 0x2545F4914F6CDD1Dull + 1};
-
+// The background plane first, the farthest surface, then objects at distinct disparities above
+// it, sorted far to near; each layer's texture drawn after all shapes. Sets *objects.
+std::vector<Layer> make_layers(Rng& rng, int W, int H, int D, int* objects) {
   std::vector<Layer> layers;
-  // Background plane first, the farthest surface.
   Layer bg{};
   bg.disparity = std::max(1, D / 8);
   bg.x0 = 0, bg.y0 = 0, bg.x1 = W + D, bg.y1 = H;
   layers.push_back(bg);
 
-  // Objects at distinct disparities above the background, sorted far to near.
   const int n_objects = std::clamp(std::min(W, H) / 80 + 3, 3, 8);
   std::vector<int> candidates;
   for (int d = bg.disparity + 2; d <= D - 2; ++d) candidates.push_back(d);
@@ -121,36 +111,36 @@ Scene make_scene(const SceneParams& params) {
     layers.push_back(o);
   }
   for (auto& l : layers) l.texture = make_texture(rng, W + D, H);
+  *objects = n;
+  return layers;
+}
 
-  // Visible layer of each pixel of a row: the nearest (highest) layer above the background that
-  // covers it -- in the right view, whose surface point is at x + d. Painting the layers far to
-  // near over the x range each can cover leaves that layer; covers() stays the only test.
+// Visible layer of each pixel of row y: the nearest (highest) layer above the background that
+// covers it -- in the right view, whose surface point is at x + d. Painting the layers far to
+// near over the x range each can cover leaves that layer; covers() stays the only test.
+void paint_row(const std::vector<Layer>& layers, int y, std::vector<uint8_t>& row, bool right_view) {
+  const int W = int(row.size());
+  std::fill(row.begin(), row.end(), uint8_t(0));
+  for (size_t k = 1; k < layers.size(); ++k) {
+    const Layer& l = layers[k];
+    const int ly0 = l.disc ? l.cy - l.radius : l.y0, ly1 = l.disc ? l.cy + l.radius + 1 : l.y1;
+    if (y < ly0 || y >= ly1) continue;
+    const int shift = right_view ? l.disparity : 0;  // row x sees surface x + shift
+    const int lx0 = l.disc ? l.cx - l.radius : l.x0, lx1 = l.disc ? l.cx + l.radius + 1 : l.x1;
+    for (int x = std::max(0, lx0 - shift); x < std::min(W, lx1 - shift); ++x)
+      if (l.covers(x + shift, y)) row[size_t(x)] = uint8_t(k);
+  }
+}
+
+// Both views, the ground truth and the non-occluded mask of the scene (s.left ... s.nonocc
+// allocated), and the visible layer of every left pixel.
+cv::Mat render_views(const std::vector<Layer>& layers, Scene& s) {
+  const int W = s.left.cols, H = s.left.rows;
   std::vector<uint8_t> left_k(static_cast<size_t>(W)), right_k(static_cast<size_t>(W));
-  auto paint_row = [&](int y, std::vector<uint8_t>& row, bool right_view) {
-    std::fill(row.begin(), row.end(), uint8_t(0));
-    for (size_t k = 1; k < layers.size(); ++k) {
-      const Layer& l = layers[k];
-      const int ly0 = l.disc ? l.cy - l.radius : l.y0, ly1 = l.disc ? l.cy + l.radius + 1 : l.y1;
-      if (y < ly0 || y >= ly1) continue;
-      const int shift = right_view ? l.disparity : 0;  // row x sees surface x + shift
-      const int lx0 = l.disc ? l.cx - l.radius : l.x0, lx1 = l.disc ? l.cx + l.radius + 1 : l.x1;
-      for (int x = std::max(0, lx0 - shift); x < std::min(W, lx1 - shift); ++x)
-        if (l.covers(x + shift, y)) row[size_t(x)] = uint8_t(k);
-    }
-  };
-
-  Scene s;
-  s.params = params;
-  s.objects = n;
-  s.gt_scale = std::max(1, 255 / (D - 1));
-  s.left.create(H, W, CV_8UC3);
-  s.right.create(H, W, CV_8UC3);
-  s.gt = cv::Mat::zeros(H, W, CV_8UC1);
-  s.nonocc = cv::Mat::zeros(H, W, CV_8UC1);
   cv::Mat layer_map(H, W, CV_8UC1);
   for (int y = 0; y < H; ++y) {
-    paint_row(y, left_k, false);
-    paint_row(y, right_k, true);
+    paint_row(layers, y, left_k, false);
+    paint_row(layers, y, right_k, true);
     cv::Vec3b* left = s.left.ptr<cv::Vec3b>(y);
     cv::Vec3b* right = s.right.ptr<cv::Vec3b>(y);
     uint8_t* gt = s.gt.ptr<uint8_t>(y);
@@ -177,7 +167,12 @@ Scene make_scene(const SceneParams& params) {
       right[x] = xs < W && left_k[size_t(xs)] == kr ? left[xs] : lr.texture.at(y, xs);
     }
   }
-  // Discontinuity band: within 4 px (Chebyshev) of a change of visible surface.
+  return layer_map;
+}
+
+// Discontinuity band: the non-occluded pixels within 4 px (Chebyshev) of a change of visible surface.
+cv::Mat discontinuity_mask(const cv::Mat& layer_map, const cv::Mat& nonocc) {
+  const int W = layer_map.cols, H = layer_map.rows;
   cv::Mat edge = cv::Mat::zeros(H, W, CV_8UC1);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -185,15 +180,38 @@ Scene make_scene(const SceneParams& params) {
       if ((x + 1 < W && layer_map.at<uint8_t>(y, x + 1) != k) || (y + 1 < H && layer_map.at<uint8_t>(y + 1, x) != k))
         edge.at<uint8_t>(y, x) = 1;
     }
-  s.disc = cv::Mat::zeros(H, W, CV_8UC1);
+  cv::Mat disc = cv::Mat::zeros(H, W, CV_8UC1);
   const int band = 4;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       if (!edge.at<uint8_t>(y, x)) continue;
       for (int v = std::max(0, y - band); v <= std::min(H - 1, y + band + 1); ++v)
         for (int u = std::max(0, x - band); u <= std::min(W - 1, x + band + 1); ++u)
-          if (s.nonocc.at<uint8_t>(v, u)) s.disc.at<uint8_t>(v, u) = 255;
+          if (nonocc.at<uint8_t>(v, u)) disc.at<uint8_t>(v, u) = 255;
     }
+  return disc;
+}
+
+}  // namespace
+
+Scene make_scene(const SceneParams& params) {
+  if (params.width < 16 || params.height < 16 || params.width > 8192 || params.height > 8192)
+    throw InputError("scene size " + std::to_string(params.width) + "x" + std::to_string(params.height) +
+                     " is outside 16x16 .. 8192x8192");
+  if (params.range < 2 || params.range > 128)
+    throw InputError("scene disparity range " + std::to_string(params.range) + " is outside 2..128");
+  const int W = params.width, H = params.height, D = params.range;
+  Rng rng{params.seed * 0x2545F4914F6CDD1Dull + 1};
+  Scene s;
+  s.params = params;
+  const std::vector<Layer> layers = make_layers(rng, W, H, D, &s.objects);
+  s.gt_scale = std::max(1, 255 / (D - 1));
+  s.left.create(H, W, CV_8UC3);
+  s.right.create(H, W, CV_8UC3);
+  s.gt = cv::Mat::zeros(H, W, CV_8UC1);
+  s.nonocc = cv::Mat::zeros(H, W, CV_8UC1);
+  const cv::Mat layer_map = render_views(layers, s);
+  s.disc = discontinuity_mask(layer_map, s.nonocc);
   return s;
 }
 

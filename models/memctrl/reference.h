@@ -39,8 +39,16 @@ class RefController {
 
  private:
   enum class St { kDecide, kPrewrite, kWrite, kRead, kDrain1, kDrain2, kIdle };
+  struct Popped {  // the word a write port's FIFO gave the controller at this edge
+    std::uint32_t word = 0;
+    bool ok = false;
+  };
   bool has_work(int p) const;
   std::uint64_t max_words() const;
+  void step_port(int p, ps_t t, bool cedge, Popped& popped);
+  void external_outcome(int p, std::uint64_t k, bool accepted, std::uint32_t word);
+  int choose_port();  // the decision cycle's port, -1 for none
+  void step_controller(const Popped& popped);
 
   CtrlConfig cfg_;
   std::array<RefPortSpec, kPorts> ports_;

@@ -74,16 +74,33 @@ nlohmann::json ContentionResult::to_json() const {
   return j;
 }
 
-ContentionResult run_contention(const ContentionConfig& cfg) {
-  cfg.validate();
-  const auto wall0 = std::chrono::steady_clock::now();
-  const Clock sram = Clock::mhz(cfg.sram_mhz);
+namespace {
+
+struct PortDef {
+  int port;
+  const char* role;
+  LinePattern pat;
+  Clock clk;
+  std::uint32_t base;
+};
+
+// The thesis' traffic on the controller's ports, and the run's span.
+struct Traffic {
+  Clock sram;
+  std::vector<PortDef> ports;
+  ps_t t_run = 0;  // the left camera's frames; PU and VGA run throughout and stop with it
+  ps_t t_end = 0;  // then the controller drains
+};
+
+Traffic make_traffic(const ContentionConfig& cfg) {
+  Traffic tr;
+  tr.sram = Clock::mhz(cfg.sram_mhz);
   const Clock cam = Clock::mhz(cfg.cam_mhz), pu = Clock::mhz(cfg.pu_mhz), vga = Clock::mhz(cfg.vga_mhz);
-  // Run span: the left camera's frames; PU and VGA run throughout and stop with it.
   const LinePattern cam_l0 = LinePattern::d5m_camera(cfg.frames, 1000, cfg.vblank_rows);
   const ps_t t_run = cam.edge(cam_l0.start + cfg.frames * cam_l0.frame_period);
   const ps_t t_cons = static_cast<ps_t>(cfg.consumer_start_us * 1e6);
-  const ps_t t_end = t_run + static_cast<ps_t>(cfg.drain_us * 1e6);
+  tr.t_run = t_run;
+  tr.t_end = t_run + static_cast<ps_t>(cfg.drain_us * 1e6);
 
   LinePattern cl = cam_l0, cr = cam_l0;
   cr.start += static_cast<std::uint64_t>(cfg.cam_r_phase * static_cast<double>(cam_l0.frame_period));
@@ -96,43 +113,93 @@ ContentionResult run_contention(const ContentionConfig& cfg) {
   LinePattern vg = LinePattern::vga(1000000, vga.at_or_after(t_cons));
   vg.stop = vga.at_or_after(t_run);
 
-  struct PortDef { int port; const char* role; LinePattern pat; Clock clk; std::uint32_t base; };
   const std::uint32_t kL = 0, kR = 76800, kD = 153600;
-  std::vector<PortDef> defs = {
-      {0, "camera left", cl, cam, kL}, {1, "camera right", cr, cam, kR}, {2, "PU disparity", pw, pu, kD},
-      {4, "PU left", pr, pu, kL},      {5, "PU right", pr, pu, kR},      {6, "VGA", vg, vga, kD}};
+  tr.ports = {{0, "camera left", cl, cam, kL}, {1, "camera right", cr, cam, kR}, {2, "PU disparity", pw, pu, kD},
+              {4, "PU left", pr, pu, kL},      {5, "PU right", pr, pu, kR},      {6, "VGA", vg, vga, kD}};
+  return tr;
+}
 
-  CtrlConfig cc;
-  cc.clk = sram;
-  cc.policy = cfg.policy;
-  cc.read_stop = cfg.read_stop;
-  cc.max_burst = cfg.max_burst;
-  cc.fp_length = cfg.fp_length;
+// One FIFO per used port between the SRAM clock and the port's, its traffic attached as the
+// FIFO's producer or consumer side.
+struct PortModels {
   std::array<AsyncFifo*, kPorts> fifos{};
   std::vector<std::unique_ptr<AsyncFifo>> own;
   std::vector<std::unique_ptr<PatternSchedule>> scheds;
-  for (std::size_t i = 0; i < defs.size(); ++i) {
-    const PortDef& d = defs[i];
+};
+
+PortModels make_port_models(const ContentionConfig& cfg, const Traffic& tr, CtrlConfig& cc) {
+  PortModels m;
+  for (const PortDef& d : tr.ports) {
     d.pat.validate(d.role);
     AsyncFifo::Config fc;
     fc.name = port_name(d.port);
     fc.depth = cfg.fifo_depth;
     const bool rd = is_read_port(d.port);
-    fc.wclk = rd ? sram : d.clk;
-    fc.rclk = rd ? d.clk : sram;
-    own.push_back(std::make_unique<AsyncFifo>(fc));
-    scheds.push_back(std::make_unique<PatternSchedule>(d.pat, static_cast<std::uint32_t>(d.port)));
-    own.back()->attach(rd ? AsyncFifo::kRead : AsyncFifo::kWrite, scheds.back().get());
-    fifos[d.port] = own.back().get();
+    fc.wclk = rd ? tr.sram : d.clk;
+    fc.rclk = rd ? d.clk : tr.sram;
+    m.own.push_back(std::make_unique<AsyncFifo>(fc));
+    m.scheds.push_back(std::make_unique<PatternSchedule>(d.pat, static_cast<std::uint32_t>(d.port)));
+    m.own.back()->attach(rd ? AsyncFifo::kRead : AsyncFifo::kWrite, m.scheds.back().get());
+    m.fifos[d.port] = m.own.back().get();
     cc.ports[d.port].base = d.base;
   }
+  return m;
+}
+
+PortResult port_result(const PortDef& d, const AsyncFifo& f, const PatternSchedule& s, const PortStats& ps,
+                       double sim_time_s, double sram_mhz) {
+  PortResult r;
+  r.port = port_name(d.port);
+  r.role = d.role;
+  const bool rd = is_read_port(d.port);
+  if (!rd) {  // producer -> FIFO -> controller -> SRAM
+    r.produced = s.requests;
+    r.delivered = ps.words;
+    r.lost = s.refused;
+  } else {    // SRAM -> controller -> FIFO -> consumer
+    r.produced = ps.words;
+    r.delivered = s.accepted;
+    r.lost = ps.late;
+  }
+  r.residual = f.occupancy();
+  r.overflows = f.stats().overflow.count;
+  r.underflows = f.stats().underflow.count;
+  const LossCounter& lc = f.stats().overflow.count ? f.stats().overflow : f.stats().underflow;
+  r.first_loss_us = static_cast<double>(lc.first_ps) / 1e6;
+  r.last_loss_us = static_cast<double>(lc.last_ps) / 1e6;
+  // Independent sources: schedule outcomes, controller words, FIFO counters and pointers.
+  r.conserved = r.produced == r.delivered + r.lost + r.residual &&
+                (rd ? s.refused == r.underflows && ps.late == r.overflows
+                    : s.refused == r.overflows && s.accepted == f.stats().writes);
+  r.bursts = ps.bursts;
+  r.words = ps.words;
+  r.max_burst = ps.max_burst;
+  r.mean_burst = ps.bursts ? static_cast<double>(ps.words) / static_cast<double>(ps.bursts) : 0.0;
+  r.mbytes_per_s = 4.0 * static_cast<double>(ps.words) / sim_time_s / 1e6;
+  r.max_wait_us = static_cast<double>(ps.max_wait_cycles) / sram_mhz;
+  r.high_water = f.stats().high_water;
+  return r;
+}
+
+}  // namespace
+
+ContentionResult run_contention(const ContentionConfig& cfg) {
+  cfg.validate();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const Traffic tr = make_traffic(cfg);
+  CtrlConfig cc;
+  cc.clk = tr.sram;
+  cc.policy = cfg.policy;
+  cc.read_stop = cfg.read_stop;
+  cc.max_burst = cfg.max_burst;
+  cc.fp_length = cfg.fp_length;
+  PortModels m = make_port_models(cfg, tr, cc);
   SramArray mem(false);
   ArrayBackend backend(mem);
-  Controller ctrl(cc, fifos, &backend);
-  const std::uint64_t end_cycle = sram.at_or_after(t_end);
-  ctrl.run(end_cycle);
-  const ps_t t_final = sram.edge(ctrl.cycle());
-  for (auto& f : own) f->advance_attached_to(t_run + 1);
+  Controller ctrl(cc, m.fifos, &backend);
+  ctrl.run(tr.sram.at_or_after(tr.t_end));
+  const ps_t t_final = tr.sram.edge(ctrl.cycle());
+  for (auto& f : m.own) f->advance_attached_to(tr.t_run + 1);
 
   ContentionResult res;
   res.cfg = cfg;
@@ -141,43 +208,9 @@ ContentionResult run_contention(const ContentionConfig& cfg) {
   res.busy_cycles = ctrl.busy_cycles();
   res.sram_cycles_check = backend.sram_cycles;
   res.busy_fraction = static_cast<double>(ctrl.busy_cycles()) / static_cast<double>(ctrl.cycle());
-  for (std::size_t i = 0; i < defs.size(); ++i) {
-    const PortDef& d = defs[i];
-    const AsyncFifo& f = *own[i];
-    const PatternSchedule& s = *scheds[i];
-    const PortStats& ps = ctrl.port_stats()[d.port];
-    PortResult r;
-    r.port = port_name(d.port);
-    r.role = d.role;
-    const bool rd = is_read_port(d.port);
-    if (!rd) {  // producer -> FIFO -> controller -> SRAM
-      r.produced = s.requests;
-      r.delivered = ps.words;
-      r.lost = s.refused;
-    } else {    // SRAM -> controller -> FIFO -> consumer
-      r.produced = ps.words;
-      r.delivered = s.accepted;
-      r.lost = ps.late;
-    }
-    r.residual = f.occupancy();
-    r.overflows = f.stats().overflow.count;
-    r.underflows = f.stats().underflow.count;
-    const LossCounter& lc = f.stats().overflow.count ? f.stats().overflow : f.stats().underflow;
-    r.first_loss_us = static_cast<double>(lc.first_ps) / 1e6;
-    r.last_loss_us = static_cast<double>(lc.last_ps) / 1e6;
-    // Independent sources: schedule outcomes, controller words, FIFO counters and pointers.
-    r.conserved = r.produced == r.delivered + r.lost + r.residual &&
-                  (rd ? s.refused == r.underflows && ps.late == r.overflows
-                      : s.refused == r.overflows && s.accepted == f.stats().writes);
-    r.bursts = ps.bursts;
-    r.words = ps.words;
-    r.max_burst = ps.max_burst;
-    r.mean_burst = ps.bursts ? static_cast<double>(ps.words) / static_cast<double>(ps.bursts) : 0.0;
-    r.mbytes_per_s = 4.0 * static_cast<double>(ps.words) / res.sim_time_s / 1e6;
-    r.max_wait_us = static_cast<double>(ps.max_wait_cycles) / cfg.sram_mhz;
-    r.high_water = f.stats().high_water;
-    res.ports.push_back(r);
-  }
+  for (std::size_t i = 0; i < tr.ports.size(); ++i)
+    res.ports.push_back(port_result(tr.ports[i], *m.own[i], *m.scheds[i], ctrl.port_stats()[tr.ports[i].port],
+                                    res.sim_time_s, cfg.sram_mhz));
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }
