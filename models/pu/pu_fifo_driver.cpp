@@ -4,6 +4,10 @@
 #include <stdexcept>
 
 #include "pu/pu_cores.h"
+// The model core's declaration (a final class) lets the compiler devirtualize core_->step() to
+// PuModelCore::step speculatively, the hot case; with only PuCore in sight it guesses
+// PuCore::step, which is never the one called (about 0.2 % more instructions per frame).
+#include "pu/pu_model_core.h"
 
 namespace stereovp::pu {
 
