@@ -16,11 +16,12 @@
 #include <systemc>
 
 #include "bus/register.h"
+#include "time/time.h"
 
 namespace stereovp::irq {
 
-using ps_t = std::uint64_t;
-constexpr ps_t kNever = ~ps_t(0);
+using timing::kNever;
+using timing::ps_t;
 constexpr int kLines = 32;
 
 class IrqController : public sc_core::sc_module {
@@ -28,6 +29,7 @@ class IrqController : public sc_core::sc_module {
   explicit IrqController(sc_core::sc_module_name name);
 
   bus::RegisterBlock& block() { return block_; }
+  const bus::RegisterBlock& block() const { return block_; }
 
   // Line `line` fires at time t (any order of t across calls).
   void raise(int line, ps_t t);
@@ -55,7 +57,6 @@ class IrqController : public sc_core::sc_module {
 
  private:
   void apply_until(ps_t t);
-  static ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); }
 
   bus::RegisterBlock block_;
   std::multimap<ps_t, int> scheduled_;
