@@ -99,7 +99,8 @@ int run_sweep(SweepOptions o) {
   sweep::validate_points(spec, points);
   if (o.backend == "slurm" && !o.dry_run && o.task < 0 && !on_path("sbatch"))
     throw InputError("--backend slurm: sbatch is not on PATH (Slurm's client commands; --dry-run only writes the script)");
-  if (o.jobs == 0) o.jobs = std::max(1u, std::thread::hardware_concurrency());
+  // Local workers default to the cores; Slurm's throttle (%M) defaults to none.
+  if (o.jobs == 0 && (o.backend == "local" || o.task >= 0)) o.jobs = std::max(1u, std::thread::hardware_concurrency());
   prepare_dir(spec, points, o);
   sweep::install_stop_handlers();
   if (o.task >= 0) return run_task(spec, points, o);

@@ -214,6 +214,10 @@ TEST(SweepCli, SlurmDryRunWritesAJobArrayWhoseTasksRunTheirChunk) {
   EXPECT_NE(script.find("--task \"$SLURM_ARRAY_TASK_ID\""), std::string::npos) << script;
   EXPECT_NE(script.find(fs::canonical(kBin).string()), std::string::npos) << script;
   EXPECT_FALSE(fs::exists(d / "out" / "results.csv"));
+  // Without --jobs every task may run at once.
+  const auto all = run_command(sweep(kSmall, d / "all", "--backend slurm --dry-run"), d);
+  ASSERT_EQ(all.status, 0) << all.err;
+  EXPECT_NE(slurp(d / "all" / "slurm" / "sweep.sbatch").find("#SBATCH --array=0-3%4\n"), std::string::npos);
   // What one array task does: its three points, nothing else, no results.csv.
   const auto t = run_command(kBin + " sweep " + (d / "out" / "spec.json").string() + " --out " + (d / "out").string() +
                                  " --resume --jobs 1 --task 1",
