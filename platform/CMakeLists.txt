@@ -6,10 +6,18 @@ add_executable(stereovp
   cmd_contention.cpp
   cmd_run.cpp
   board.cpp
+  board_report.cpp
   board_firmware.cpp
-  config.cpp
+  de2_70.cpp
+  torn_frame_monitor.cpp
   logging.cpp
 )
+# The configuration as types (no SystemC): the CLI's resolution, the checks, the SRAM layout.
+add_library(stereovp_board_config STATIC config.cpp board_config.cpp)
+target_include_directories(stereovp_board_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stereovp_board_config PUBLIC stereovp_memctrl stereovp_vga nlohmann_json::nlohmann_json)
+target_compile_options(stereovp_board_config PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(stereovp PRIVATE stereovp_board_config)
 target_link_libraries(stereovp PRIVATE stereovp_golden CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(stereovp PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp PRIVATE stereovp_traffic)  # contention study (issue 4)

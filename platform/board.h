@@ -17,6 +17,8 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include "board_config.h"
+
 namespace stereovp::platform {
 
 struct BoardResult {
@@ -29,9 +31,10 @@ struct BoardResult {
   std::string firmware_message;
 };
 
-// Runs the board on a resolved configuration (platform/config.h). Left/right sources come from
-// cfg.input (files) or, when both are empty, the built-in scene. Writes nothing itself.
+// Runs the board on a typed configuration (board_config.h). Left/right sources come from
+// cfg.input (files) or, when both are empty, the built-in scene. Writes nothing itself but the
+// VGA screenshots (vga_png_pattern; empty: none).
 // Throws InputError for inputs the board cannot take (sizes, sensor limits).
-BoardResult run_board(const nlohmann::json& cfg, const std::string& vga_png_pattern, bool progress);
+BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress);
 
 }  // namespace stereovp::platform

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "board.h"
+#include "board_config.h"
 #include "commands.h"
 #include "config.h"
 #include "golden/errors.h"
@@ -58,10 +59,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", o->sets, "Configuration override key=value (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "No summary on stdout");
   cmd->callback([o] {
-    std::vector<std::string> sets = o->sets;
-    nlohmann::json cfg = platform::resolve_config(o->config, sets);
+    // The typed options come last: --arch 3 wins over --set pu.arch=2.
+    std::vector<platform::TypedOverride> typed;
     auto put = [&](const std::string& key, const nlohmann::json& v) {
-      platform::set_config_value(cfg, key, v, "--" + key.substr(key.find('.') + 1));
+      typed.push_back({key, v, "--" + key.substr(key.find('.') + 1)});
     };
     if (!o->left.empty()) put("input.left", o->left);
     if (!o->right.empty()) put("input.right", o->right);
@@ -70,7 +71,8 @@ void add_run_command(CLI::App& app) {
     if (o->frames) put("frames", *o->frames);
     if (o->threshold) put("pu.threshold", *o->threshold);
     if (o->firmware) put("firmware.program", *o->firmware);
-    platform::validate_config(cfg);
+    const nlohmann::json cfg = platform::resolve_config(o->config, o->sets, typed);
+    const platform::BoardConfig board_cfg = platform::board_config(cfg);
 
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -84,7 +86,7 @@ void add_run_command(CLI::App& app) {
     golden::ImageWriter png_writer;
     const golden::ScopedImageWriter install(png_writer);
     platform::BoardResult r =
-        platform::run_board(cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true);
+        platform::run_board(board_cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true);
     for (size_t n = 0; n < r.disparity.size(); ++n) {
       char name[64];
       std::snprintf(name, sizeof name, "disparity_%04zu.png", n);

@@ -1,9 +1,9 @@
 #include "config.h"
 
-#include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "board_config.h"
 #include "golden/errors.h"
 
 namespace stereovp::platform {
@@ -22,7 +22,7 @@ const json& default_config() {
   },
   "memory": {
     "layout": "double", "fifo_depth": 32, "policy": "self-initiating", "read_stop": "lookahead",
-    "request_write_threshold": 16, "request_read_threshold": 16, "burst_length": 16
+    "request_write_threshold": 16, "request_read_threshold": 16, "burst_length": 16, "quantum_us": 20.0
   },
   "pu": {"arch": 5, "core": "model", "threshold": 10},
   "vga": {"display": "disparity", "false_colour": false, "screenshots": true},
@@ -75,74 +75,7 @@ void merge(json& into, const json& from, const json& schema, const std::string& 
   }
 }
 
-const json& at_path(const json& cfg, const std::string& dotted) {
-  const json* p = &cfg;
-  std::stringstream ss(dotted);
-  std::string part;
-  while (std::getline(ss, part, '.')) p = &p->at(part);
-  return *p;
-}
-
-void check_range(const json& cfg, const std::string& key, double lo, double hi) {
-  const double v = at_path(cfg, key).get<double>();
-  if (!(v >= lo && v <= hi) || !std::isfinite(v)) {
-    std::ostringstream o;
-    o << "configuration key '" << key << "' = " << at_path(cfg, key).dump() << " is outside " << lo << " .. " << hi;
-    throw InputError(o.str());
-  }
-}
-
-void check_enum(const json& cfg, const std::string& key, const std::vector<std::string>& allowed) {
-  const std::string v = at_path(cfg, key).get<std::string>();
-  for (const auto& a : allowed)
-    if (v == a) return;
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  throw InputError("configuration key '" + key + "' = '" + v + "' is not one of " + list);
-}
-
 }  // namespace
-
-void validate_config(const json& c) {
-  check_range(c, "frames", 1, 100000);
-  check_range(c, "clocks.camera_mhz", 1, 200);
-  check_range(c, "clocks.sram_mhz", 1, 250);
-  check_range(c, "clocks.pu_mhz", 0.1, 200);
-  check_range(c, "clocks.vga_mhz", 1, 100);
-  check_range(c, "input.scene_width", 16, 1024);
-  check_range(c, "input.scene_height", 16, 1024);
-  check_range(c, "camera.xclkin_mhz", 6, 96);
-  check_range(c, "camera.binning", 1, 4);
-  check_range(c, "camera.read_noise_sigma", 0, 1000);
-  check_range(c, "camera.left.vertical_offset", -200, 200);
-  check_range(c, "camera.right.vertical_offset", -200, 200);
-  check_range(c, "camera.left.phase_us", 0, 1e6);
-  check_range(c, "camera.right.phase_us", 0, 1e6);
-  check_enum(c, "memory.layout", {"single", "double"});
-  check_range(c, "memory.fifo_depth", 4, 4096);
-  {
-    const unsigned d = c["memory"]["fifo_depth"].get<unsigned>();
-    if (d & (d - 1)) throw InputError("configuration key 'memory.fifo_depth' = " + std::to_string(d) + " is not a power of two");
-  }
-  check_enum(c, "memory.policy", {"self-initiating", "request", "fixed-priority"});
-  check_enum(c, "memory.read_stop", {"lookahead", "full"});
-  check_range(c, "memory.request_write_threshold", 1, 4096);
-  check_range(c, "memory.request_read_threshold", 0, 4096);
-  check_range(c, "memory.burst_length", 1, 4096);
-  check_range(c, "pu.arch", 1, 5);
-  check_enum(c, "pu.core", {"rtl", "model"});
-  check_range(c, "pu.threshold", 0, 255);
-  check_enum(c, "vga.display", {"disparity", "left", "right"});
-  check_range(c, "board.switches", 0, 0x3FFFF);
-  if (c["board"]["switches"].get<int64_t>() & 0xFF)
-    throw InputError("configuration key 'board.switches' sets SW[7:0]; those mirror pu.threshold (use --threshold)");
-  check_range(c, "firmware.time_limit_ms", 0.001, 1e6);
-  check_range(c, "firmware.quantum_us", 0.001, 1000);
-  check_range(c, "firmware.watchdog_s", 0, 86400);
-  check_enum(c, "log.level", {"debug", "info", "warning", "error"});
-  for (auto it = c["log"]["modules"].begin(); it != c["log"]["modules"].end(); ++it)
-    check_enum(c, "log.modules." + it.key(), {"debug", "info", "warning", "error"});
-}
 
 void set_config_value(json& cfg, const std::string& dotted_key, const json& value, const std::string& origin) {
   // Build {"a": {"b": value}} and merge it, so overrides get exactly the file's checks.
@@ -159,7 +92,8 @@ void set_config_value(json& cfg, const std::string& dotted_key, const json& valu
   merge(cfg, patch, default_config(), "", origin);
 }
 
-json resolve_config(const std::string& file, const std::vector<std::string>& overrides) {
+json resolve_config(const std::string& file, const std::vector<std::string>& overrides,
+                    const std::vector<TypedOverride>& typed) {
   json cfg = default_config();
   if (!file.empty()) {
     std::ifstream f(file);
@@ -181,8 +115,11 @@ json resolve_config(const std::string& file, const std::vector<std::string>& ove
     if (value.is_discarded()) value = text;  // bare words are strings: --set memory.policy=request
     set_config_value(cfg, key, value, "--set " + key);
   }
+  for (const auto& t : typed) set_config_value(cfg, t.key, t.value, t.origin);
   validate_config(cfg);
   return cfg;
 }
+
+void validate_config(const json& cfg) { (void)board_config(cfg); }
 
 }  // namespace stereovp::platform

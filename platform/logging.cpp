@@ -49,13 +49,13 @@ void ensure(const std::string& module) {
 
 }  // namespace
 
-void configure_logging(const nlohmann::json& cfg) {
+void configure_logging(const LogConfig& cfg) {
   sc_core::sc_report_handler::set_handler(report_handler);
-  default_level = rank(cfg["log"]["level"].get<std::string>());
+  default_level = rank(cfg.level);
   module_level.clear();
-  for (auto it = cfg["log"]["modules"].begin(); it != cfg["log"]["modules"].end(); ++it) {
-    module_level[it.key()] = rank(it.value().get<std::string>());
-    apply(it.key(), module_level[it.key()]);
+  for (const auto& [module, level] : cfg.modules) {
+    module_level[module] = rank(level);
+    apply(module, module_level[module]);
   }
 }
 

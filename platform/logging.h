@@ -4,14 +4,15 @@
 // `log.level` sets the default and `log.modules.<name>` overrides it for one module.
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <systemc>
+
+#include "board_config.h"
 
 namespace stereovp::platform {
 
-// Applies cfg["log"]: severities below a module's level are dropped, the rest are displayed
-// (errors also throw, as SystemC does by default).
-void configure_logging(const nlohmann::json& cfg);
+// Applies log.level / log.modules: severities below a module's level are dropped, the rest are
+// displayed (errors also throw, as SystemC does by default).
+void configure_logging(const LogConfig& cfg);
 
 void log_debug(const std::string& module, const std::string& msg);  // SC_INFO, SC_DEBUG verbosity
 void log_info(const std::string& module, const std::string& msg);

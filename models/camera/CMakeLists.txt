@@ -11,5 +11,5 @@ target_compile_options(stereovp_camera PRIVATE ${STEREOVP_WARNINGS})
 
 # The camera as a SystemC module writing its async FIFO.
 add_library(stereovp_camera_sc STATIC camera_module.cpp)
-target_link_libraries(stereovp_camera_sc PUBLIC stereovp_camera stereovp_fifo stereovp_systemc)
+target_link_libraries(stereovp_camera_sc PUBLIC stereovp_camera stereovp_fifo stereovp_systemc nlohmann_json::nlohmann_json)
 target_compile_options(stereovp_camera_sc PRIVATE ${STEREOVP_WARNINGS})

@@ -6,6 +6,16 @@
 
 namespace stereovp::camera {
 
+nlohmann::json CameraStats::to_json() const {
+  return {{"frames_started", frames_started},
+          {"frames_captured", frames_captured},
+          {"frames_dropped_by_design", frames_dropped_by_design},
+          {"frames_skipped_disabled", frames_skipped_disabled},
+          {"frames_with_overflow", frames_with_overflow},
+          {"words_written", words_written},
+          {"words_lost", words_lost}};
+}
+
 CameraModule::CameraModule(sc_core::sc_module_name name, const Config& cfg, ImageSource& source)
     : sc_core::sc_module(name), cfg_(cfg), source_(source), sensor_(cfg.sensor) {
   clk_.hz = static_cast<uint64_t>(std::llround(cfg.pixclk_hz));

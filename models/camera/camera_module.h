@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <systemc>
 
 #include "camera/camera_interface.h"
@@ -31,6 +32,9 @@ struct CameraStats {
                                          // not give the board's PIXCLK or the source's window
   uint64_t frames_with_overflow = 0;     // captured frames that lost words at the FIFO
   uint64_t words_written = 0, words_lost = 0;
+  // The counters as stats.json's cameras.<side> holds them (frames_bad_config not among them:
+  // the firmware stats count it).
+  nlohmann::json to_json() const;
 };
 
 class CameraModule : public sc_core::sc_module {

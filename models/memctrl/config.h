@@ -13,6 +13,15 @@ namespace stereovp::mem {
 
 constexpr int kWritePorts = 4, kReadPorts = 4, kPorts = 8;
 inline bool is_read_port(int p) { return p >= kWritePorts; }
+
+// What each port carries on the DE2-70 board (docs/platform.md): the board, its direct control and
+// the firmware side all name ports by these.
+namespace port {
+inline constexpr int kCamLeft = 0, kCamRight = 1, kDisparity = 2, kSpareWrite = 3;  // W0..W3
+inline constexpr int kPuLeft = 4, kPuRight = 5, kVga = 6, kSpareRead = 7;           // R0..R3
+inline constexpr int kCam[2] = {kCamLeft, kCamRight};  // by camera: 0 left, 1 right
+inline constexpr int kPu[2] = {kPuLeft, kPuRight};     // the PU's input of that camera
+}  // namespace port
 std::string port_name(int p);  // "W0".."W3", "R0".."R3"
 
 enum class Policy { kSelfInitiating, kRequest, kFixedPriority };

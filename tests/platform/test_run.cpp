@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -150,6 +151,36 @@ TEST(Run, SingleBufferLayoutReportsTornFrames) {
   EXPECT_TRUE(s["data_lost"].get<bool>());
   EXPECT_GT(s["pu"]["torn_frames"].get<int>(), 0);
   EXPECT_EQ(s["cameras"]["left"]["frames_dropped_by_design"].get<int>(), 0);
+  fs::remove_all(out);
+}
+
+// memory.quantum_us only trades SystemC waits for controller run-ahead: the frames -- their
+// disparity, timing and stalls -- are the same at 0 (a wait per step), 20 (default) and 500 us.
+TEST(Run, ControllerQuantumChangesNoFrame) {
+  const fs::path out = scratch("quantum");
+  json per_frame[3], waits[3];
+  std::string disparity[3];
+  int i = 0;
+  for (const char* q : {"20", "0", "500"}) {
+    const fs::path o = out / q;
+    const auto r = run_command(bin() + " run --quiet --frames 2 --set input.scene_width=160 --set input.scene_height=120"
+                                       " --set memory.quantum_us=" + q + " --out " + o.string(),
+                               out);
+    ASSERT_EQ(r.status, 0) << q << ": " << r.err;
+    const json s = load_json(o / "stats.json");
+    EXPECT_FALSE(s["data_lost"].get<bool>()) << q;
+    per_frame[i] = s["pu"]["per_frame"];
+    waits[i] = s["memory"]["controller_waits"];
+    std::ifstream f(o / "disparity_0001.png", std::ios::binary);
+    disparity[i++] = std::string(std::istreambuf_iterator<char>(f), {});
+  }
+  for (int k = 1; k < 3; ++k) {
+    EXPECT_EQ(per_frame[k], per_frame[0]) << "quantum run " << k;
+    EXPECT_FALSE(disparity[k].empty());
+    EXPECT_EQ(disparity[k], disparity[0]) << "quantum run " << k;
+  }
+  // ... and it is used: without decoupling the controller's thread waits after every step.
+  EXPECT_GT(waits[1].get<uint64_t>(), 10 * waits[0].get<uint64_t>());
   fs::remove_all(out);
 }
 

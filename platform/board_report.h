@@ -1,0 +1,35 @@
+#pragma once
+// stats.json and the loss list of a board run (docs/platform.md, "stats.json"), put together
+// from each model's own statistics: the controller's export per port, CameraStats, the PU
+// driver's frame records, the VGA scan-out's stats, the SSRAM's errors.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "board_config.h"
+#include "de2_70.h"
+#include "torn_frame_monitor.h"
+
+namespace stereovp::platform {
+
+// What the run itself measured beside the models.
+struct RunFigures {
+  std::array<std::string, 2> sources;  // what each camera looked at
+  const TornFrameMonitor* torn = nullptr;  // per PU frame torn words
+  uint64_t torn_frames = 0;
+  uint64_t display_tears = 0;
+  double simulated_s = 0, wall_s = 0;
+  bool finished = false;               // the run did what it was asked (frames, or the firmware returned)
+};
+
+nlohmann::json board_stats(De2_70& board, const BoardConfig& cfg, const SramLayout& layout, const RunFigures& run);
+
+// Losses the models count themselves: FIFO overflows and underflows, late read words (per port).
+std::vector<std::string> port_losses(De2_70& board);
+// Losses of the whole board, after the control's own: torn PU frames, bus errors.
+std::vector<std::string> board_losses(De2_70& board, const RunFigures& run);
+
+}  // namespace stereovp::platform
