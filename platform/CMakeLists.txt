@@ -9,7 +9,8 @@ add_executable(stereovp
   board_report.cpp
   board_firmware.cpp
   de2_70.cpp
-  torn_frame_monitor.cpp
+  direct_control.cpp
+  firmware_control.cpp
   logging.cpp
 )
 # The configuration as types (no SystemC): the CLI's resolution, the checks, the SRAM layout.

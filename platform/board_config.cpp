@@ -157,4 +157,8 @@ SramLayout sram_layout(bool double_buffered, int width, int height) {
   return l;
 }
 
+SramLayout sram_layout(const BoardConfig& cfg, int width, int height) {
+  return sram_layout(cfg.memory.double_buffered && !cfg.firmware.enabled(), width, height);
+}
+
 }  // namespace stereovp::platform

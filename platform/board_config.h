@@ -91,5 +91,8 @@ struct SramLayout {
 };
 // Throws InputError when the buffers do not fit the 2 MB SSRAM.
 SramLayout sram_layout(bool double_buffered, int width, int height);
+// The run's layout: memory.layout for the direct configuration; with firmware, which programs
+// its own buffers, the single layout is what the board checks the image against and reports.
+SramLayout sram_layout(const BoardConfig& cfg, int width, int height);
 
 }  // namespace stereovp::platform

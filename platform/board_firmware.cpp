@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include "board/board_regs.h"
-#include "board/torn_frames.h"
 #include "bus/block_context.h"
 #include "bus/register.h"
 #include "bus/router.h"
@@ -45,8 +44,7 @@ std::vector<std::string> firmware_programs() {
 
 namespace {
 
-constexpr int kCamPort[2] = {0, 1};
-constexpr int kDispPort = 2, kSpareW = 3, kPuPort[2] = {4, 5}, kSpareR = 7;
+namespace port = mem::port;
 
 int line(uint32_t mask) { return __builtin_ctz(mask); }
 ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); }
@@ -58,12 +56,6 @@ const sw::ScenarioEntry& find_program(const std::string& program) {
   std::string known;
   for (const auto& n : firmware_programs()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("unknown firmware program '" + program + "' (known: " + known + ")");
-}
-
-// The register blocks' messages go to the platform's log.
-bus::Logger platform_logger() {
-  return bus::Logger{[](const std::string& m, const std::string& s) { log_debug(m, s); },
-                     [](const std::string& m, const std::string& s) { log_warning(m, s); }};
 }
 
 mem::AsyncFifo& spare_fifo(const FirmwareBoardParts& p, int q) {
@@ -90,7 +82,6 @@ struct FirmwareBoard::Impl : bus::CatchUp {
 
   bus::Router router{"mmio"};
   irq::IrqController irq{"irq"};
-  board::TornFrameCheck torn;
   board::BoardRegs board_regs;
   mem::MemCtrlRegs memctrl_regs;
   pu::PuRegs pu_regs;
@@ -103,15 +94,13 @@ struct FirmwareBoard::Impl : bus::CatchUp {
 
   explicit Impl(const FirmwareBoardParts& parts)
       : p(parts), engine(parts.memctrl.engine()), pu(parts.pu.driver()),
-        torn(parts.sram.array(), {kCamPort[0], kCamPort[1]}, platform_logger()),
-        board_regs("board_regs", {parts.switches, parts.width, parts.height, parts.frames}, *this,
-                   [this] { return torn.torn_frames(); }),
+        board_regs("board_regs", {parts.switches, parts.width, parts.height, parts.frames}, *this, parts.torn_frames),
         memctrl_regs("memctrl_regs", engine, parts.fifo, *this,
                      [this](ps_t t) { irq.raise(line(lines::MEMCTRL_ERROR), t); }, platform_logger()),
-        pu_regs("pu_regs", pu, engine, {kPuPort[0], kPuPort[1], kDispPort}, parts.puclk, parts.spec, *this,
+        pu_regs("pu_regs", pu, engine, {port::kPuLeft, port::kPuRight, port::kDisparity}, parts.puclk, parts.spec, *this,
                 platform_logger()),
         vga_regs("vga_regs", parts.vga.scanout(), *this),
-        copy("spare_regs", spare_fifo(parts, kSpareW), spare_fifo(parts, kSpareR), parts.ctrl, *this,
+        copy("spare_regs", spare_fifo(parts, port::kSpareWrite), spare_fifo(parts, port::kSpareRead), parts.ctrl, *this,
              [this]() -> ps_t { return runner ? runner->horizon() : 0; }) {
     wire_memctrl();
     for (int c = 0; c < 2; ++c) wire_camera(c);
@@ -130,21 +119,7 @@ struct FirmwareBoard::Impl : bus::CatchUp {
     }
   }
 
-  // Frame hooks: bases from the BASE registers as they were when the frame's first word is
-  // decided; the PU read ports start a frame once the PU released it and feed the torn check.
-  // W2 (disparity) and R2 (VGA) hooks are the board's (it dumps frames and watches display
-  // tearing); they take their bases from disparity_base() and port_base_now().
-  void wire_memctrl() {
-    for (int c = 0; c < 2; ++c) {
-      engine.set_hooks(kCamPort[c], memctrl_regs.base_hooks(kCamPort[c]));
-      mem::PortHooks r = memctrl_regs.base_hooks(kPuPort[c]);
-      r.frame_ready = [this](uint32_t n) { return pu_regs.release_time(n); };
-      r.word_read = [this, c](uint32_t addr, uint32_t n, uint64_t) { torn.word_read(c, addr, n); };
-      engine.set_hooks(kPuPort[c], r);
-    }
-    for (int q : {kSpareW, kSpareR}) engine.set_hooks(q, memctrl_regs.base_hooks(q));
-    irq.set_predictor(line(lines::PU_DONE), [this] { return pu_regs.next_done_possible(); });
-  }
+  void wire_memctrl() { irq.set_predictor(line(lines::PU_DONE), [this] { return pu_regs.next_done_possible(); }); }
 
   // Camera c: its interface's block with the frame interrupts, and the I2C master on its header
   // with the sensor's two-wire slave.
@@ -247,14 +222,22 @@ void FirmwareBoard::pu_frame_done(const pu::PuFrameRecord& f) {
   impl_->irq.raise(line(lines::PU_DONE), impl_->p.puclk.edge(f.done_edge));
 }
 
-uint32_t FirmwareBoard::disparity_base(uint32_t n) {
+mem::PortHooks FirmwareBoard::port_hooks(int q) {
   Impl& m = *impl_;
-  const auto& g = m.engine.addr_gen(kDispPort).config();
-  m.disp_frames[n] = {m.memctrl_regs.base_now(kDispPort), g.words_per_line, g.line_stride, g.lines_per_frame};
-  return m.disp_frames[n].base;
+  mem::PortHooks h = m.memctrl_regs.base_hooks(q);
+  if (q == port::kDisparity) {
+    h.base_of_frame = [&m](uint32_t n) {
+      const auto& g = m.engine.addr_gen(port::kDisparity).config();
+      m.disp_frames[n] = {m.memctrl_regs.base_now(port::kDisparity), g.words_per_line, g.line_stride, g.lines_per_frame};
+      return m.disp_frames[n].base;
+    };
+  } else if (q == port::kPuLeft || q == port::kPuRight) {
+    h.frame_ready = [&m](uint32_t n) { return m.pu_regs.release_time(n); };
+  }
+  return h;
 }
 
-uint32_t FirmwareBoard::port_base_now(int port) const { return impl_->memctrl_regs.base_now(port); }
+mem::ps_t FirmwareBoard::pu_release(uint64_t n) { return impl_->pu_regs.release_time(uint32_t(n)); }
 
 FirmwareBoard::DispFrame FirmwareBoard::disparity_frame(uint32_t n) const {
   auto it = impl_->disp_frames.find(n);
@@ -264,7 +247,6 @@ FirmwareBoard::DispFrame FirmwareBoard::disparity_frame(uint32_t n) const {
 bool FirmwareBoard::firmware_done() const { return impl_->runner->finished(); }
 int FirmwareBoard::exit_code() const { return impl_->runner->exit_code(); }
 bool FirmwareBoard::failed() const { return !firmware_done() || exit_code() != 0; }
-uint64_t FirmwareBoard::torn_frames() const { return impl_->torn.torn_frames(); }
 
 bool FirmwareBoard::quiescent() {
   Impl& m = *impl_;

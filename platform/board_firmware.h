@@ -18,6 +18,7 @@
 //      history and are read for that instant.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,7 @@ struct FirmwareBoardParts {
   const camera::SensorOptions& sensor_options;
   uint32_t switches;
   uint32_t frames;
+  std::function<uint64_t()> torn_frames;  // the board's torn-frame check (BOARD.TORN_FRAMES)
 };
 
 // Names of the firmware programs linked into stereovp (sw/scenarios/<name>/).
@@ -56,7 +58,8 @@ std::vector<std::string> firmware_programs();
 
 class FirmwareBoard {
  public:
-  // Builds the MMIO side and installs the hooks on the controller, cameras, PU and VGA.
+  // Builds the MMIO side; its blocks install their gates on the cameras, PU and VGA. The
+  // controller's port hooks are the board's to install (port_hooks()).
   // Throws InputError for an unknown program (the message lists the known ones).
   // watchdog_s: wall seconds of firmware code without a HAL call that ends the process (0 = off).
   FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us, double watchdog_s);
@@ -67,10 +70,12 @@ class FirmwareBoard {
   uint64_t limit_step(uint64_t limit);
   // The processing unit finished a frame (its done interrupt).
   void pu_frame_done(const pu::PuFrameRecord& f);
-  // Base of disparity frame n from PORT2_BASE (recorded with the port's line geometry).
-  uint32_t disparity_base(uint32_t n);
-  // A port's base register as the controller sees it now (VGA frames).
-  uint32_t port_base_now(int port) const;
+  // The hooks of controller port p: every frame's base from its BASE register as it was when
+  // the frame's first word is decided (W2's recorded with the port's line geometry, for
+  // disparity_frame()); the PU read ports start a frame once the PU released it.
+  mem::PortHooks port_hooks(int port);
+  // Time from which PU frame n may start: START or continuous mode (kNever: not released).
+  mem::ps_t pu_release(uint64_t n);
 
   // Disparity frames as the PU wrote them: frame n's base, line geometry (for the dump).
   struct DispFrame {
@@ -82,7 +87,6 @@ class FirmwareBoard {
   int exit_code() const;
   // Everything the firmware started has finished (the board may stop once the firmware is done).
   bool quiescent();
-  uint64_t torn_frames() const;
   nlohmann::json stats() const;
   std::vector<std::string> losses() const;  // bus-visible losses of the firmware side
   bool failed() const;                       // the firmware did not return 0

@@ -32,7 +32,7 @@ json pu_json(pu::PuFifoDriver& pu, const BoardConfig& cfg, const RunFigures& run
     frames.push_back({{"frame", f.index}, {"start_us", double(clk.edge(f.start_edge)) / 1e6},
                       {"cycles", f.done_edge - f.start_edge + 1}, {"stall_cycles", f.stall_cycles},
                       {"threshold", f.threshold}, {"width", f.width}, {"height", f.height},
-                      {"torn_words", run.torn ? run.torn->torn_words(uint32_t(f.index)) : 0}});
+                      {"torn_words", run.torn->torn_words(uint32_t(f.index))}});
   }
   const double fps = pu.frames_done() && cycles ? double(pu.frames_done()) * double(clk.hz) / double(cycles) : 0;
   return {{"arch", cfg.pu.arch},
@@ -42,7 +42,7 @@ json pu_json(pu::PuFifoDriver& pu, const BoardConfig& cfg, const RunFigures& run
           {"cycles", cycles},
           {"stall_cycles", pu.stall_cycles()},
           {"busy_cycles", pu.busy_cycles()},
-          {"torn_frames", run.torn_frames},
+          {"torn_frames", run.torn->torn_frames()},
           {"simulated_fps", fps},
           {"simulated_mpds", fps * width * height * golden::arch_spec(cfg.pu.arch).range / 1e6},
           {"per_frame", frames}};
@@ -107,7 +107,7 @@ std::vector<std::string> port_losses(De2_70& board) {
 
 std::vector<std::string> board_losses(De2_70& board, const RunFigures& run) {
   std::vector<std::string> v;
-  if (run.torn_frames) v.push_back(std::to_string(run.torn_frames) + " torn processing-unit frames");
+  if (run.torn->torn_frames()) v.push_back(std::to_string(run.torn->torn_frames()) + " torn processing-unit frames");
   if (board.memctrl().bus_errors()) v.push_back(std::to_string(board.memctrl().bus_errors()) + " bus errors");
   return v;
 }

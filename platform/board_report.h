@@ -11,15 +11,14 @@
 
 #include "board_config.h"
 #include "de2_70.h"
-#include "torn_frame_monitor.h"
+#include "board/torn_frames.h"
 
 namespace stereovp::platform {
 
 // What the run itself measured beside the models.
 struct RunFigures {
   std::array<std::string, 2> sources;  // what each camera looked at
-  const TornFrameMonitor* torn = nullptr;  // per PU frame torn words
-  uint64_t torn_frames = 0;
+  const board::TornFrameCheck* torn = nullptr;
   uint64_t display_tears = 0;
   double simulated_s = 0, wall_s = 0;
   bool finished = false;               // the run did what it was asked (frames, or the firmware returned)

@@ -72,4 +72,9 @@ void log_warning(const std::string& module, const std::string& msg) {
   SC_REPORT_WARNING(module.c_str(), msg.c_str());
 }
 
+bus::Logger platform_logger() {
+  return bus::Logger{[](const std::string& m, const std::string& s) { log_debug(m, s); },
+                     [](const std::string& m, const std::string& s) { log_warning(m, s); }};
+}
+
 }  // namespace stereovp::platform

@@ -7,6 +7,7 @@
 #include <systemc>
 
 #include "board_config.h"
+#include "bus/block_context.h"
 
 namespace stereovp::platform {
 
@@ -17,5 +18,8 @@ void configure_logging(const LogConfig& cfg);
 void log_debug(const std::string& module, const std::string& msg);  // SC_INFO, SC_DEBUG verbosity
 void log_info(const std::string& module, const std::string& msg);
 void log_warning(const std::string& module, const std::string& msg);
+
+// The models' injected log (bus::Logger: debug and warning sinks) routed to the functions above.
+bus::Logger platform_logger();
 
 }  // namespace stereovp::platform

@@ -5,32 +5,43 @@
 
 namespace stereovp::board {
 
-TornFrameCheck::TornFrameCheck(const mem::SramArray& sram, std::array<int, 2> cam_port, bus::Logger log)
-    : sram_(sram), cam_port_(cam_port), log_(std::move(log)) {}
+namespace {
+const char* side(int c) { return c == 0 ? "left" : "right"; }
+}  // namespace
 
-void TornFrameCheck::word_read(int c, uint32_t addr, uint32_t n) {
-  const mem::SramTag tag = addr < mem::SramArray::kWords ? sram_.tag(addr) : mem::SramTag{};
+TornFrameCheck::TornFrameCheck(const mem::SramArray& sram, std::array<int, 2> cam_port, bus::Logger log,
+                               Expected expected)
+    : sram_(sram), cam_port_(cam_port), log_(std::move(log)), expected_(std::move(expected)) {}
+
+void TornFrameCheck::handed_over(int c, const mem::SramTag& tag, uint32_t n) {
+  bool torn = tag.port != cam_port_[size_t(c)];
+  if (!torn) {
+    if (n != expected_of_[size_t(c)]) want_[size_t(c)] = expected_(c, n), expected_of_[size_t(c)] = n;
+    torn = tag.frame != want_[size_t(c)];
+  }
+  if (torn && note_torn(n))
+    log_.warning("board", "PU frame " + std::to_string(n) + " reads a torn " + side(c) + " frame (word of camera frame " +
+                              std::to_string(tag.frame) + ", expected " + std::to_string(expected_(c, n)) + ")");
+}
+
+void TornFrameCheck::first_word(int c, const mem::SramTag& tag, uint32_t n) {
   auto& first = first_tag_[size_t(c)];
   auto it = first.find(n);
+  bool torn = false;
   if (it == first.end()) {
     first[n] = tag;
     // Words no camera wrote (power-up contents) or of the other camera are torn from the start.
-    if (tag.port != cam_port_[size_t(c)]) note_torn(n, c, tag);
+    torn = tag.port != cam_port_[size_t(c)];
     if (first.size() > 8) first.erase(first.begin());
-  } else if (it->second.port != tag.port || it->second.frame != tag.frame) {
-    note_torn(n, c, tag);
+  } else {
+    torn = it->second.port != tag.port || it->second.frame != tag.frame;
   }
-}
-
-void TornFrameCheck::note_torn(uint32_t n, int c, const mem::SramTag& tag) {
-  if (torn_words_[n]++) return;
-  ++torn_frames_;
-  log_.warning("board", "PU frame " + std::to_string(n) + " reads a torn " + (c == 0 ? "left" : "right") +
-                            " frame (a word of " +
-                            (tag.port == mem::SramTag::kNoPort
-                                 ? std::string("no camera frame")
-                                 : "port " + std::to_string(tag.port) + " frame " + std::to_string(tag.frame)) +
-                            ")");
+  if (torn && note_torn(n))
+    log_.warning("board", "PU frame " + std::to_string(n) + " reads a torn " + side(c) + " frame (a word of " +
+                              (tag.port == mem::SramTag::kNoPort
+                                   ? std::string("no camera frame")
+                                   : "port " + std::to_string(tag.port) + " frame " + std::to_string(tag.frame)) +
+                              ")");
 }
 
 }  // namespace stereovp::board

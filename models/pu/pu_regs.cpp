@@ -39,13 +39,9 @@ PuRegs::PuRegs(sc_core::sc_module_name name, PuFifoDriver& pu, const mem::Contro
   });
   block_.reg("CAPS").set(uint32_t(spec.window) | uint32_t(spec.range) << 8 | uint32_t(spec.id) << 16);
 
-  // The core starts frame n once it is released, seen through a 3-cycle synchronizer, and
-  // samples WIDTH/HEIGHT/THRESHOLD as they were at that instant.
-  pu_.set_start_gate([this](uint64_t edge, uint64_t n) {
-    if (edge < 3) return false;
-    const ps_t r = release_time(uint32_t(n));
-    return r != mem::kNever && r < puclk_.edge(edge - 3);
-  });
+  // The core starts frame n once it is released, seen through a 3-cycle synchronizer (the
+  // board's pu::start_gate on release_time()), and samples WIDTH/HEIGHT/THRESHOLD as they were
+  // at that instant.
   pu_.set_frame_params([this](uint64_t edge, uint64_t n) {
     const ps_t t = puclk_.edge(edge >= 3 ? edge - 3 : 0);
     const Release& r = releases_.at(size_t(n));

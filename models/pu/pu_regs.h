@@ -4,10 +4,11 @@
 //
 // The block owns the PU's frame releases: frame n may start from release_time(n) -- a START, or
 // each frame in continuous mode -- with WIDTH/HEIGHT checked against the PU's memory-controller
-// ports and latched then. It installs the driver's start gate (a release seen through the core's
-// 3-cycle synchronizer) and frame parameters (the latched geometry, THRESHOLD as it was at the
-// start edge); the board gives release_time() to the PU read ports' frame_ready hooks, so the
-// controller fetches a frame's input only once it is released.
+// ports and latched then. It installs the driver's frame parameters (the latched geometry,
+// THRESHOLD as it was at the start edge); the board gives release_time() to the PU's one start
+// gate (pu_start_gate.h: a release seen through the core's 3-cycle synchronizer, the same gate as
+// without firmware) and to the PU read ports' frame_ready hooks, so the controller fetches a
+// frame's input only once it is released.
 #include <cstdint>
 #include <vector>
 

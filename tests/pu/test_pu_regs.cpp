@@ -15,6 +15,7 @@
 #include "memctrl/array_backend.h"
 #include "memctrl/engine.h"
 #include "pu/pu_regs.h"
+#include "pu/pu_start_gate.h"
 #include "regmap_gen.h"
 #include "tlm_initiator.h"
 
@@ -72,7 +73,8 @@ struct Rig : bus::CatchUp {
       return std::max({cc.edge(engine.cycle()), left.last_direct_ps(AsyncFifo::kWrite),
                        right.last_direct_ps(AsyncFifo::kWrite), out.last_direct_ps(AsyncFifo::kRead)});
     });
-    // As the board wires it: the PU's read ports fetch a frame once the PU released it.
+    // As the board wires it: the PU starts, and its read ports fetch, a frame once it is released.
+    drv.set_start_gate(pu::start_gate(pc, [this](uint64_t n) { return regs.release_time(uint32_t(n)); }));
     for (int q : {kLeft, kRight}) {
       mem::PortHooks h;
       h.frame_ready = [this](uint32_t n) { return regs.release_time(n); };
