@@ -2,3 +2,4 @@ stereovp_add_test(test_run SOURCES test_run.cpp LIBS stereovp_golden nlohmann_js
   TIMEOUT 900)
 add_dependencies(test_run stereovp)
 stereovp_add_test(test_board_config SOURCES test_board_config.cpp LIBS stereovp_board_config LABELS platform)
+stereovp_add_test(test_board_control SOURCES test_board_control.cpp LIBS stereovp_board LABELS platform SYSTEMC)
