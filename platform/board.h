@@ -1,14 +1,8 @@
 #pragma once
-// The DE2-70 stereo system of the thesis (Fig 3.1) as one static SystemC assembly:
-//
-//   left camera  -> FIFO W0 \                        / R0 FIFO -> processing unit (left)
-//   right camera -> FIFO W1  -> memory controller <->  R1 FIFO -> processing unit (right)
-//   PU disparity -> FIFO W2 /      |                 \ R2 FIFO -> VGA
-//                                SSRAM (512K x 32, shadow tags)
-//
-// plus the frame-buffer bookkeeping the hardware's address generators implement: which buffer
-// each camera frame goes to, when a left/right pair is complete for the processing unit, which
-// disparity buffer the VGA shows (docs/platform.md). Ports W3 and R3 are the spare ports.
+// One run of the DE2-70 stereo system of the thesis (Fig 3.1): the De2_70 module (de2_70.h) built
+// from the typed configuration, run under its control -- the platform's direct configuration
+// (direct_control.h) or a firmware program (firmware_control.h), behind one BoardControl seam
+// (board_control.h) -- and reported as stats.json and a loss list (board_report.h).
 #include <cstdint>
 #include <memory>
 #include <string>
