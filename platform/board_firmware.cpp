@@ -82,6 +82,7 @@ struct FirmwareBoard::Impl : bus::CatchUp {
 
   bus::Router router{"mmio"};
   irq::IrqController irq{"irq"};
+  std::unique_ptr<cpu::FirmwareRunner> runner;  // before the copy engine, which asks its horizon
   board::BoardRegs board_regs;
   mem::MemCtrlRegs memctrl_regs;
   pu::PuRegs pu_regs;
@@ -89,7 +90,6 @@ struct FirmwareBoard::Impl : bus::CatchUp {
   mem::CopyEngine copy;
   std::array<std::unique_ptr<camera::CamifRegs>, 2> camif;
   std::array<I2cSide, 2> i2c;
-  std::unique_ptr<cpu::FirmwareRunner> runner;
   std::map<uint32_t, FirmwareBoard::DispFrame> disp_frames;
 
   explicit Impl(const FirmwareBoardParts& parts)
@@ -176,7 +176,7 @@ struct FirmwareBoard::Impl : bus::CatchUp {
   }
   const bus::RegisterBlock* block_named(const std::string& n) const {
     return n == "board"         ? &board_regs.block()
-           : n == "irq"         ? &const_cast<irq::IrqController&>(irq).block()
+           : n == "irq"         ? &irq.block()
            : n == "i2c_left"    ? &i2c[0].regs->block()
            : n == "i2c_right"   ? &i2c[1].regs->block()
            : n == "camif_left"  ? &camif[0]->block()
