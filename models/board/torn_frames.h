@@ -13,9 +13,11 @@
 //   first word   with firmware the buffers are the firmware's business, so all of a frame's words
 //                of one camera must come from the frame of that camera their first word came
 //                from (a word of another frame or camera, or one no camera wrote, is torn).
-// One rule cannot serve both: the first-word rule would count other words (and name other
-// frames) in the direct single-buffer runs, where the camera rewrites a line before the PU's
-// read port starts it; the handed-over rule needs a hand-over that firmware does not declare.
+// One rule cannot serve both. Measured on the direct single-buffer run (`--frames 3 --set
+// memory.layout=single`): the handed-over rule finds 4 torn PU frames, the first-word rule 1 --
+// PU frames 1 to 3 read, consistently, every word (153,600 each) of a later camera frame than the
+// one handed to them, which only the hand-over reveals. The handed-over rule in turn needs a
+// hand-over, which firmware does not declare.
 #include <array>
 #include <cstdint>
 #include <functional>
