@@ -14,10 +14,11 @@
 //                of one camera must come from the frame of that camera their first word came
 //                from (a word of another frame or camera, or one no camera wrote, is torn).
 // One rule cannot serve both. Measured on the direct single-buffer run (`--frames 3 --set
-// memory.layout=single`): the handed-over rule finds 4 torn PU frames, the first-word rule 1 --
-// PU frames 1 to 3 read, consistently, every word (153,600 each) of a later camera frame than the
-// one handed to them, which only the hand-over reveals. The handed-over rule in turn needs a
-// hand-over, which firmware does not declare.
+// memory.layout=single`): the handed-over rule finds 4 torn PU frames, the first-word rule 1 (PU
+// frame 0, 147,299 of its words torn) -- PU frames 1 and 2 read, consistently, all 153,600 words
+// from a later camera frame than the one handed to them (frame 3 too, still being read at the
+// end), which only the hand-over reveals. The handed-over rule in turn needs a hand-over, which
+// firmware does not declare.
 #include <array>
 #include <cstdint>
 #include <functional>
