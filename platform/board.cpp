@@ -23,15 +23,15 @@
 #include "golden/scene.h"
 #include "logging.h"
 #include "pu/pu_start_gate.h"
+#include "time/sc_now.h"
 
 namespace stereovp::platform {
 
-using mem::ps_t;
+using timing::now_ps;
+using timing::ps_t;
 namespace port = mem::port;
 
 namespace {
-
-ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); }
 
 struct Sources {
   std::array<std::unique_ptr<camera::ImageSource>, 2> src;

@@ -23,6 +23,7 @@
 #include "logging.h"
 #include "memctrl/memctrl_regs.h"
 #include "pu/pu_regs.h"
+#include "time/sc_now.h"
 #include "regmap_gen.h"
 #include "scenarios/registry.h"
 #include "traffic/copy_engine.h"
@@ -31,8 +32,9 @@
 namespace stereovp::platform {
 
 using nlohmann::json;
-using mem::kNever;
-using mem::ps_t;
+using timing::kNever;
+using timing::now_ps;
+using timing::ps_t;
 namespace rm = regmap;
 namespace lines = regmap::irq_lines;
 
@@ -47,7 +49,6 @@ namespace {
 namespace port = mem::port;
 
 int line(uint32_t mask) { return __builtin_ctz(mask); }
-ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); }
 
 // Throws InputError for an unknown program (the message lists the known ones).
 const sw::ScenarioEntry& find_program(const std::string& program) {

@@ -10,11 +10,13 @@
 #include <utility>
 #include <vector>
 
+#include "time/time.h"
+
 namespace stereovp::bus {
 
 class History {
  public:
-  using ps_t = std::uint64_t;
+  using ps_t = timing::ps_t;
 
   explicit History(std::uint32_t reset = 0) { v_.push_back({0, reset}); }
   void write(ps_t t, std::uint32_t x) {

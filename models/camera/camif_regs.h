@@ -23,7 +23,7 @@ namespace stereovp::camera {
 
 class CamifRegs {
  public:
-  using ps_t = mem::ps_t;
+  using ps_t = timing::ps_t;
   using Skip = CameraModule::Skip;
   // What the board can take: its PIXCLK domain, the sensors' XCLKIN, the source and scene size.
   struct BoardSide {

@@ -6,6 +6,7 @@
 
 #include "regmap_gen.h"
 #include "sram/sram_array.h"
+#include "time/sc_now.h"
 
 namespace stereovp::mem {
 
@@ -18,8 +19,6 @@ uint32_t policy_code(Policy p) { return p == Policy::kSelfInitiating ? 0 : p == 
 uint64_t frame_end(uint32_t base, const AddrGenConfig& g) {
   return uint64_t(base) + uint64_t(g.lines_per_frame ? g.lines_per_frame - 1 : 0) * g.line_stride + g.words_per_line;
 }
-
-ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); }
 
 }  // namespace
 
@@ -132,7 +131,7 @@ void MemCtrlRegs::poll_losses() {
     if (lc.count > seen_loss_[size_t(q)]) {
       seen_loss_[size_t(q)] = lc.count;
       err_sticky_ |= rd ? rm::ERR_STATUS_UNDERFLOW_MASK & (1u << (12 + q - 4)) : rm::ERR_STATUS_OVERFLOW_MASK & (1u << q);
-      if (error_irq_) error_irq_(std::max(lc.last_ps, now_ps()));
+      if (error_irq_) error_irq_(std::max(lc.last_ps, timing::now_ps()));
     }
   }
 }

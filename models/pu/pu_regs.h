@@ -23,7 +23,7 @@ namespace stereovp::pu {
 
 class PuRegs {
  public:
-  using ps_t = mem::ps_t;
+  using ps_t = timing::ps_t;
   // Memory-controller ports the PU streams through; START checks they are enabled with its geometry.
   struct Ports {
     int left, right, disparity;
