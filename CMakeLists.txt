@@ -32,6 +32,7 @@ endif()
 # Warnings apply to the project's own code only (Verilator's generated code has its own flags).
 set(STEREOVP_WARNINGS -Wall -Wextra)
 
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/StereovpTest.cmake)
 

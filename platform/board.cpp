@@ -680,7 +680,13 @@ BoardResult run_board(const json& cfg, const std::string& vga_png_pattern, bool 
     st["finished"] = fwb->firmware_done();
     res.firmware_failed = fwb->failed();
     res.firmware_exit = fwb->exit_code();
-    if (!fwb->firmware_done())
+    if (!fwb->crash().empty())
+    {
+      char at[64];
+      std::snprintf(at, sizeof at, " in its own code at %.3f us simulated", fwb->finish_us());
+      res.firmware_message = "firmware " + program + " crashed: " + fwb->crash() + at + "; the board stopped there";
+    }
+    else if (!fwb->firmware_done())
       res.firmware_message = "firmware " + program + " did not return before the simulated-time limit of " +
                              std::to_string(cfg["firmware"]["time_limit_ms"].get<double>()) + " ms";
     else if (fwb->exit_code() != 0)

@@ -12,6 +12,7 @@
 #include "bus/router.h"
 #include "camera/d5m_sensor.h"
 #include "cpu/firmware_runner.h"
+#include "firmware_loader.h"
 #include "golden/errors.h"
 #include "i2c/d5m_i2c_slave.h"
 #include "i2c/i2c_bus.h"
@@ -716,14 +717,7 @@ struct FirmwareBoard::Impl {
 FirmwareBoard::FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us,
                              double watchdog_s)
     : impl_(std::make_unique<Impl>(*this, parts)) {
-  const sw::ScenarioEntry* entry = nullptr;
-  for (std::size_t i = 0; i < sw::kNumScenarios; ++i)
-    if (program == sw::kScenarios[i].name) entry = &sw::kScenarios[i];
-  if (!entry) {
-    std::string known;
-    for (const auto& n : firmware_programs()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("unknown firmware program '" + program + "' (known: " + known + ")");
-  }
+  const FirmwareProgram firmware = find_firmware(program);  // a built-in or a shared object
   Impl& m = *impl_;
   m.build_board();
   m.build_memctrl();
@@ -749,7 +743,7 @@ FirmwareBoard::FirmwareBoard(const FirmwareBoardParts& parts, const std::string&
     else if (level == 1) log_info("firmware", msg);
     else log_warning("firmware", msg);
   };
-  m.runner = std::make_unique<cpu::FirmwareRunner>("cpu", entry->entry, rc, m.irq);
+  m.runner = std::make_unique<cpu::FirmwareRunner>("cpu", firmware.entry, rc, m.irq);
   m.runner->socket.bind(m.router.target);
 
   // The MMIO map, one block per register-map instance, in the generated order.
@@ -804,6 +798,8 @@ FirmwareBoard::DispFrame FirmwareBoard::disparity_frame(uint32_t n) const {
 
 bool FirmwareBoard::firmware_done() const { return impl_->runner->finished(); }
 int FirmwareBoard::exit_code() const { return impl_->runner->exit_code(); }
+const std::string& FirmwareBoard::crash() const { return impl_->runner->crash(); }
+double FirmwareBoard::finish_us() const { return double(impl_->runner->finish_ps()) / 1e6; }
 bool FirmwareBoard::failed() const { return !firmware_done() || exit_code() != 0; }
 
 bool FirmwareBoard::quiescent() {
@@ -824,6 +820,7 @@ json FirmwareBoard::stats() const {
   j["finished"] = m.runner->finished();
   j["exit_code"] = m.runner->exit_code();
   j["finish_us"] = double(m.runner->finish_ps()) / 1e6;
+  if (!m.runner->crash().empty()) j["crash"] = m.runner->crash();  // then finish_us is the crash's time
   j["reads"] = rs.reads;
   j["writes"] = rs.writes;
   j["bus_errors_seen"] = rs.bus_errors;

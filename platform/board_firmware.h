@@ -54,7 +54,7 @@ std::vector<std::string> firmware_programs();
 class FirmwareBoard {
  public:
   // Builds the MMIO side and installs the hooks on the controller, cameras, PU and VGA.
-  // Throws InputError for an unknown program (the message lists the known ones).
+  // Throws InputError for an unknown program or a firmware that cannot be loaded (firmware_loader.h).
   // watchdog_s: wall seconds of firmware code without a HAL call that ends the process (0 = off).
   FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us, double watchdog_s);
   ~FirmwareBoard();
@@ -77,6 +77,9 @@ class FirmwareBoard {
 
   bool firmware_done() const;
   int exit_code() const;
+  // Empty unless the firmware's own code faulted (what it was); finish_us() is then its time.
+  const std::string& crash() const;
+  double finish_us() const;
   // Everything the firmware started has finished (the board may stop once the firmware is done).
   bool quiescent();
   uint64_t torn_frames() const { return torn_frames_; }

@@ -13,6 +13,7 @@
 #include "board.h"
 #include "commands.h"
 #include "config.h"
+#include "firmware_loader.h"
 #include "golden/errors.h"
 #include "golden/image_io.h"
 #include "golden/image_writer.h"
@@ -71,6 +72,14 @@ void add_run_command(CLI::App& app) {
     if (o->threshold) put("pu.threshold", *o->threshold);
     if (o->firmware) put("firmware.program", *o->firmware);
     platform::validate_config(cfg);
+    // A firmware shared object is loaded (and refused) before anything is written; config.json
+    // records its absolute path, so the run can be repeated from another directory.
+    const std::string program = cfg["firmware"]["program"];
+    if (!program.empty()) {
+      platform::find_firmware(program);
+      if (platform::is_firmware_path(program))
+        cfg["firmware"]["program"] = std::filesystem::absolute(program).lexically_normal().string();
+    }
 
     namespace fs = std::filesystem;
     std::error_code ec;

@@ -1,4 +1,5 @@
 #include "cpu/firmware_runner.h"
+#include "cpu/firmware_guard.h"
 
 #include <algorithm>
 #include <chrono>
@@ -35,16 +36,19 @@ void FirmwareRunner::stop_watchdog() {
 }
 
 void FirmwareRunner::hal_enter() {
+  FirmwareGuard::enter_hal();
   if (!wd_on_) return;
   std::lock_guard<std::mutex> lk(wd_mutex_);
   if (wd_depth_++ == 0) wd_code_ += WdClock::now() - wd_left_;
 }
 
 void FirmwareRunner::hal_leave(bool progress) {
-  if (!wd_on_) return;
-  std::lock_guard<std::mutex> lk(wd_mutex_);
-  if (progress) wd_code_ = WdClock::duration::zero();
-  if (--wd_depth_ == 0) wd_left_ = WdClock::now();
+  if (wd_on_) {
+    std::lock_guard<std::mutex> lk(wd_mutex_);
+    if (progress) wd_code_ = WdClock::duration::zero();
+    if (--wd_depth_ == 0) wd_left_ = WdClock::now();
+  }
+  FirmwareGuard::leave_hal();  // last: from here on a fault is the firmware's again
 }
 
 void FirmwareRunner::watchdog_loop() {
@@ -116,7 +120,17 @@ void FirmwareRunner::run_body() {
         r.stop_watchdog();
       }
     } code(*this);
-    exit_code_ = entry_();
+    // A fault in the firmware's own code ends the firmware there: the board stops at that time.
+    FirmwareCrash crash;
+    if (!FirmwareGuard::run(entry_, &exit_code_, &crash)) {
+      crash_ = crash.describe();
+      finish_ps_ = local_ps();
+      state_ = State::kDone;
+      log(3, "firmware " + cfg_.program + " crashed: " + crash_);
+      g_current = nullptr;
+      sc_core::sc_stop();
+      return;
+    }
   }
   sync();
   finish_ps_ = now_ps();

@@ -62,6 +62,9 @@ class FirmwareRunner : public sc_core::sc_module {
   bool finished() const { return finished_; }
   int exit_code() const { return exit_code_; }
   ps_t finish_ps() const { return finish_ps_; }
+  // Empty unless the firmware's own code faulted (cpu/firmware_guard.h): then what it was, e.g.
+  // "SIGSEGV (invalid memory access at 0x0)"; the runner stopped the simulation at that time.
+  const std::string& crash() const { return crash_; }
 
   struct Stats {
     std::uint64_t reads = 0, writes = 0, bus_errors = 0, syncs = 0, irq_waits = 0, irq_timeouts = 0;
@@ -111,6 +114,7 @@ class FirmwareRunner : public sc_core::sc_module {
   bool finished_ = false;
   int exit_code_ = -1;
   ps_t finish_ps_ = 0;
+  std::string crash_;
   Stats stats_;
   // Watchdog state, shared with its thread under wd_mutex_: wall time spent in firmware code since
   // the last HAL call that made progress (wd_code_, complete up to wd_left_; while wd_depth_ == 0

@@ -1,0 +1,34 @@
+# The ecosystem around the platform: firmware shared objects run with `stereovp run --firmware
+# PATH` (built here against the SDK exactly as an out-of-tree firmware is), the CLI a user meets
+# (help, version, completion, reproducing a run from its config.json), and -- label "package" --
+# installing, the out-of-tree example against the installed SDK and the Debian package.
+
+# A firmware shared object built against the SDK target, as examples/firmware builds one
+# against the installed stereovp::firmware.
+set(STEREOVP_TEST_FIRMWARE_DIR ${CMAKE_BINARY_DIR}/tests/firmware_so)
+function(stereovp_test_firmware name)
+  cmake_parse_arguments(F "" "" "SOURCES;DEFINES" ${ARGN})
+  add_library(${name} MODULE ${F_SOURCES})
+  target_link_libraries(${name} PRIVATE stereovp::firmware)
+  target_compile_definitions(${name} PRIVATE ${F_DEFINES})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${STEREOVP_TEST_FIRMWARE_DIR}
+    C_STANDARD 11 C_EXTENSIONS OFF)
+  add_dependencies(test_firmware_so ${name})
+endfunction()
+
+stereovp_add_test(test_firmware_so SOURCES test_firmware_so.cpp LIBS nlohmann_json::nlohmann_json
+  LABELS firmware ecosystem TIMEOUT 900)
+target_compile_definitions(test_firmware_so PRIVATE STEREOVP_TEST_FIRMWARE_DIR="${STEREOVP_TEST_FIRMWARE_DIR}")
+add_dependencies(test_firmware_so stereovp)
+# The in-tree scenario's file as is: it includes the drivers' headers by their flat names.
+stereovp_test_firmware(fw_boot_capture SOURCES firmware/boot_capture_so.c
+  ${PROJECT_SOURCE_DIR}/sw/scenarios/boot_capture/boot_capture.c)
+target_include_directories(fw_boot_capture PRIVATE ${CMAKE_BINARY_DIR}/sdk/include/stereovp)
+stereovp_test_firmware(fw_crash_null SOURCES firmware/crash.c DEFINES CRASH_NULL)
+stereovp_test_firmware(fw_crash_div SOURCES firmware/crash.c DEFINES CRASH_DIV)
+stereovp_test_firmware(fw_crash_stack SOURCES firmware/crash.c DEFINES CRASH_STACK)
+stereovp_test_firmware(fw_returns_3 SOURCES firmware/returns_3.c)
+stereovp_test_firmware(fw_no_entry SOURCES firmware/no_entry.c)
+stereovp_test_firmware(fw_wrong_abi SOURCES firmware/wrong_abi.c)
+stereovp_test_firmware(fw_no_abi SOURCES firmware/no_abi.c)
+stereovp_test_firmware(fw_missing_symbol SOURCES firmware/missing_symbol.c)
