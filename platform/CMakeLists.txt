@@ -7,6 +7,8 @@ add_executable(stereovp
   cmd_run.cpp
   board.cpp
   board_firmware.cpp
+  build_info.cpp
+  completion.cpp
   config.cpp
   firmware_loader.cpp
   logging.cpp
@@ -24,3 +26,29 @@ target_include_directories(stereovp PRIVATE ${PROJECT_SOURCE_DIR}/sw/sdk)
 target_link_libraries(stereovp PRIVATE ${CMAKE_DL_LIBS})
 target_link_options(stereovp PRIVATE "LINKER:--dynamic-list=${STEREOVP_HAL_EXPORTS}")
 set_property(TARGET stereovp APPEND PROPERTY LINK_DEPENDS ${STEREOVP_HAL_EXPORTS})
+
+# --version: the project's version, and the git revision, looked up at every build (rewritten only
+# when it changed).
+find_package(Git QUIET)
+set(STEREOVP_REVISION_HEADER ${CMAKE_BINARY_DIR}/generated/stereovp_revision.h)
+add_custom_target(stereovp_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${STEREOVP_REVISION_HEADER}
+          -DGIT=${GIT_EXECUTABLE} -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${STEREOVP_REVISION_HEADER}
+  COMMENT "Looking up the git revision"
+  VERBATIM)
+add_dependencies(stereovp stereovp_revision)
+target_include_directories(stereovp PRIVATE ${CMAKE_BINARY_DIR}/generated)
+set_source_files_properties(build_info.cpp PROPERTIES
+  COMPILE_DEFINITIONS STEREOVP_VERSION="${PROJECT_VERSION}"
+  INCLUDE_DIRECTORIES ${VERILATOR_ROOT}/include)
+
+# Bash completion, generated from the CLI definition (`stereovp completion bash`).
+set(STEREOVP_BASH_COMPLETION ${CMAKE_BINARY_DIR}/share/bash-completion/completions/stereovp)
+add_custom_command(OUTPUT ${STEREOVP_BASH_COMPLETION}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/share/bash-completion/completions
+  COMMAND stereovp completion bash --out ${STEREOVP_BASH_COMPLETION}
+  DEPENDS stereovp
+  COMMENT "Generating the bash completion of stereovp"
+  VERBATIM)
+add_custom_target(stereovp_bash_completion ALL DEPENDS ${STEREOVP_BASH_COMPLETION})

@@ -20,7 +20,6 @@
 #include "irq/irq_controller.h"
 #include "logging.h"
 #include "regmap_gen.h"
-#include "scenarios/registry.h"
 #include "sram/sram_array.h"
 
 namespace stereovp::platform {
@@ -30,12 +29,6 @@ using mem::kNever;
 using mem::ps_t;
 namespace rm = regmap;
 namespace lines = regmap::irq_lines;
-
-std::vector<std::string> firmware_programs() {
-  std::vector<std::string> v;
-  for (std::size_t i = 0; i < sw::kNumScenarios; ++i) v.push_back(sw::kScenarios[i].name);
-  return v;
-}
 
 namespace {
 

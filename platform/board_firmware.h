@@ -48,9 +48,6 @@ struct FirmwareBoardParts {
   uint32_t frames;
 };
 
-// Names of the firmware programs linked into stereovp (sw/scenarios/<name>/).
-std::vector<std::string> firmware_programs();
-
 class FirmwareBoard {
  public:
   // Builds the MMIO side and installs the hooks on the controller, cameras, PU and VGA.

@@ -102,9 +102,13 @@ void run(const ContentionOptions& o) {
 
 void add_contention_command(CLI::App& app) {
   auto o = std::make_shared<ContentionOptions>();
-  CLI::App* sub = app.add_subcommand("contention", "Memory contention study on the thesis traffic (issue 4)");
-  sub->add_option("--policy", o->policy, "self-initiating | request | fixed-priority")->capture_default_str();
-  sub->add_option("--read-stop", o->read_stop, "lookahead | full (thesis text: stop on wfull)")->capture_default_str();
+  CLI::App* sub = app.add_subcommand("contention", "Memory contention study on the thesis traffic (controller, FIFOs and SSRAM models)");
+  sub->add_option("--policy", o->policy, "Arbitration policy")
+      ->type_name("{self-initiating,request,fixed-priority}")
+      ->capture_default_str();
+  sub->add_option("--read-stop", o->read_stop, "Read-burst stop (thesis text: stop on wfull)")
+      ->type_name("{lookahead,full}")
+      ->capture_default_str();
   sub->add_option("--sram-mhz", o->sram_mhz, "SRAM / controller clock")->capture_default_str();
   sub->add_option("--fifo-depth", o->fifo_depth, "words per port FIFO (power of two)")->capture_default_str();
   sub->add_option("--frames", o->frames, "camera frames simulated")->capture_default_str();
@@ -120,6 +124,7 @@ void add_contention_command(CLI::App& app) {
   sub->add_option("--json", o->json, "write figures as JSON");
   sub->add_flag("--find-min-clock", o->find_min,
                 "bisect the lowest SRAM clock with no overflow/underflow (0.1 MHz), then run it");
+  sub->footer("Example:\n  stereovp contention --policy request --sram-mhz 40 --frames 2 --json out/contention.json");
   sub->callback([o] { run(*o); });
 }
 

@@ -95,9 +95,9 @@ void add_match_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("match", "Compute a disparity map with the golden matcher");
   cmd->add_option("--left", o->left, "Left (reference) image")->required();
   cmd->add_option("--right", o->right, "Right image")->required();
-  cmd->add_option("--arch", o->arch, "Architecture 1..5 (sets window and range)");
-  cmd->add_option("--window", o->window, "Window size w (odd)");
-  cmd->add_option("--range", o->range, "Disparity range D (1..128)");
+  cmd->add_option("--arch", o->arch, "Architecture 1..5 (sets window and range)")->default_str("none: give --arch or --window and --range");
+  cmd->add_option("--window", o->window, "Window size w (odd)")->default_str("from --arch");
+  cmd->add_option("--range", o->range, "Disparity range D (1..128)")->default_str("from --arch");
   cmd->add_option("--threshold", o->threshold, "Similarity threshold T (0..255)")->capture_default_str();
   cmd->add_option("--out", o->out, "Raw disparity PNG (value = d)")->required();
   cmd->add_option("--display", o->display, "Display PNG, d scaled to 0..255");
@@ -109,7 +109,10 @@ void add_match_command(CLI::App& app) {
   cmd->add_option("--impl", o->impl, "Disparity core: golden (C++ matcher) or rtl (Verilated PU, needs --arch)")
       ->check(CLI::IsMember({"golden", "rtl"}))
       ->capture_default_str();
-  cmd->add_option("--stall-seed", o->stall_seed, "With --impl rtl: inject random input-empty/output-full stalls");
+  cmd->add_option("--stall-seed", o->stall_seed, "With --impl rtl: inject random input-empty/output-full stalls")
+      ->default_str("no stalls");
+  cmd->footer("Example:\n  stereovp match --left left.png --right right.png --arch 5 --out disp.png --display view.png "
+              "--gt gt.png --mask-dir .");
   cmd->callback([o] {
     std::string label;
     const golden::MatchParams params = resolve_params(*o, label);

@@ -20,6 +20,7 @@ void add_scene_command(CLI::App& app) {
   cmd->add_option("--width", opt->scene.width, "Image width")->capture_default_str();
   cmd->add_option("--height", opt->scene.height, "Image height")->capture_default_str();
   cmd->add_option("--range", opt->scene.range, "Disparity range D (disparities 1..D-1)")->capture_default_str();
+  cmd->footer("Example:\n  stereovp scene --out out/scene --seed 7 --width 320 --height 240 --range 32");
   cmd->callback([opt] {
     const golden::Scene s = golden::make_scene(opt->scene);
     golden::write_scene(s, opt->out);

@@ -19,7 +19,7 @@ FirmwareProgram builtin(const std::string& name) {
   for (std::size_t i = 0; i < sw::kNumScenarios; ++i)
     if (name == sw::kScenarios[i].name) return {name, sw::kScenarios[i].entry, false};
   std::string known;
-  for (std::size_t i = 0; i < sw::kNumScenarios; ++i) known += (known.empty() ? "" : ", ") + std::string(sw::kScenarios[i].name);
+  for (const auto& n : firmware_programs()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("unknown firmware program '" + name + "' (built-in: " + known +
                    "; or the path of a firmware shared object, e.g. ./libmyfw.so)");
 }
@@ -48,6 +48,12 @@ FirmwareProgram load(const std::string& path) {
 }
 
 }  // namespace
+
+std::vector<std::string> firmware_programs() {
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < sw::kNumScenarios; ++i) v.push_back(sw::kScenarios[i].name);
+  return v;
+}
 
 bool is_firmware_path(const std::string& program) {
   const std::string so = ".so";

@@ -4,6 +4,7 @@
 // anything with a '/' or ending in ".so"; it is loaded with dlopen, its ABI version checked and
 // its entry point stereovp_firmware_main looked up. Loaded objects stay loaded for the process.
 #include <string>
+#include <vector>
 
 namespace stereovp::platform {
 
@@ -12,6 +13,9 @@ struct FirmwareProgram {
   int (*entry)(void) = nullptr;
   bool shared_object = false;
 };
+
+// Names of the firmware programs linked into stereovp (sw/scenarios/<name>/).
+std::vector<std::string> firmware_programs();
 
 // True when `program` names a shared object rather than a built-in scenario.
 bool is_firmware_path(const std::string& program);

@@ -6,7 +6,9 @@
 #include <CLI/CLI.hpp>
 #include <systemc>
 
+#include "build_info.h"
 #include "commands.h"
+#include "completion.h"
 #include "golden/errors.h"
 
 namespace stereovp::cli {
@@ -18,7 +20,7 @@ int& command_status() {
 
 namespace {
 // Documented exit statuses (README.md): 0 clean, 2 bad input, 3 internal error,
-// 4 data lost (run, contention).
+// 4 data lost (run, contention), 5 firmware failed (run --firmware).
 constexpr int kExitBadInput = 2;
 constexpr int kExitInternal = 3;
 }  // namespace
@@ -33,13 +35,17 @@ int main(int argc, char** argv) {
 extern "C" int sc_main(int argc, char* argv[]) {
   // sc_stop() is how a run ends; its info message is noise on the console.
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-  CLI::App app{"stereovp - SystemC/TLM-2.0 virtual platform of an FPGA stereo depth-map system"};
+  CLI::App app{"stereovp - SystemC/TLM-2.0 virtual platform of an FPGA stereo depth-map system", "stereovp"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "stereovp 0.1.0");
+  app.set_version_flag("--version", stereovp::platform::version_text(),
+                       "Print the version, the git revision and the library versions, and exit");
+  app.footer("Run 'stereovp COMMAND --help' for a command's options. Example:\n"
+             "  stereovp run --out out/run    # the whole board on the built-in scene, 3 frames");
   stereovp::cli::add_scene_command(app);
   stereovp::cli::add_match_command(app);
   stereovp::cli::add_contention_command(app);
   stereovp::cli::add_run_command(app);
+  stereovp::cli::add_completion_command(app);  // last: it describes the commands above
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

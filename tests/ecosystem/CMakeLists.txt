@@ -32,3 +32,7 @@ stereovp_test_firmware(fw_no_entry SOURCES firmware/no_entry.c)
 stereovp_test_firmware(fw_wrong_abi SOURCES firmware/wrong_abi.c)
 stereovp_test_firmware(fw_no_abi SOURCES firmware/no_abi.c)
 stereovp_test_firmware(fw_missing_symbol SOURCES firmware/missing_symbol.c)
+
+stereovp_add_test(test_cli_product SOURCES test_cli_product.cpp LIBS nlohmann_json::nlohmann_json
+  LABELS cli ecosystem)
+add_dependencies(test_cli_product stereovp stereovp_bash_completion)

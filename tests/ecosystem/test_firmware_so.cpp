@@ -80,6 +80,23 @@ TEST_F(FirmwareSo, RunsExactlyAsTheBuiltInProgramItWasBuiltFrom) {
   EXPECT_EQ(sa, sb) << sa.dump(1) << "\n" << sb.dump(1);
 }
 
+TEST_F(FirmwareSo, ARunIsReproducedFromItsConfigJsonInAnotherDirectory) {
+  const std::string bin = stereovp::testing::stereovp_binary().string();
+  // Given relative to the firmware's folder; config.json records the absolute path.
+  const auto a = run_command("cd " STEREOVP_TEST_FIRMWARE_DIR " && " + bin +
+                                 " run --quiet --frames 1 --firmware libfw_boot_capture.so --out " + (dir_ / "a").string(),
+                             dir_);
+  ASSERT_EQ(a.status, 0) << a.err;
+  std::ifstream cfg(dir_ / "a" / "config.json");
+  EXPECT_EQ(json::parse(cfg)["firmware"]["program"], so("fw_boot_capture"));
+  const auto b = run_command("cd " + dir_.string() + " && " + bin + " run --quiet --config " +
+                                 (dir_ / "a" / "config.json").string() + " --out " + (dir_ / "b").string(),
+                             dir_);
+  ASSERT_EQ(b.status, 0) << b.err;
+  for (const char* f : {"config.json", "disparity_0000.png", "vga_0000.png"})
+    EXPECT_EQ(slurp(dir_ / "a" / f), slurp(dir_ / "b" / f)) << f;
+}
+
 TEST_F(FirmwareSo, AFailingProgramFailsAsABuiltInDoes) {
   const auto r = run(so("fw_returns_3"), "out");
   EXPECT_EQ(r.status, kExitFirmwareFailed) << r.err;
