@@ -43,6 +43,11 @@ include(GoogleTest)
 set(STEREOVP_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Directory holding middlebury/<set>/ (read-only test data, never committed)")
 
+# Build-tree files the install rules take (cmake/Install.cmake): the staged SDK headers
+# (sw/sdk) and the generated bash completion (platform).
+set(STEREOVP_SDK_INCLUDE_DIR ${CMAKE_BINARY_DIR}/sdk/include)
+set(STEREOVP_BASH_COMPLETION ${CMAKE_BINARY_DIR}/share/bash-completion/completions/stereovp)
+
 # The block diagram, in build order: golden reference first, then RTL, the TLM models,
 # the board top and CLI, then tests and benchmarks.
 add_subdirectory(models/golden)
@@ -62,3 +67,4 @@ add_subdirectory(sw)
 add_subdirectory(platform)
 add_subdirectory(tests)
 add_subdirectory(bench)
+include(cmake/Install.cmake)

@@ -44,7 +44,6 @@ set_source_files_properties(build_info.cpp PROPERTIES
   INCLUDE_DIRECTORIES ${VERILATOR_ROOT}/include)
 
 # Bash completion, generated from the CLI definition (`stereovp completion bash`).
-set(STEREOVP_BASH_COMPLETION ${CMAKE_BINARY_DIR}/share/bash-completion/completions/stereovp)
 add_custom_command(OUTPUT ${STEREOVP_BASH_COMPLETION}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/share/bash-completion/completions
   COMMAND stereovp completion bash --out ${STEREOVP_BASH_COMPLETION}

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Install every Debian 12 package stereovp needs, then configure and build Release into build/.
+# (dpkg-dev and file: cpack -G DEB computes the package's dependencies with dpkg-shlibdeps.)
 # Idempotent: when everything is installed it only runs the (ccache-backed) incremental build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -8,6 +9,7 @@ PACKAGES=(
   cmake ninja-build g++ ccache pkg-config git python3 bc time
   libsystemc-dev verilator yosys
   libopencv-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+  dpkg-dev file
 )
 
 missing=()

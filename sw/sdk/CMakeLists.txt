@@ -20,7 +20,6 @@ list(APPEND STEREOVP_SDK_HEADERS ${_driver_headers} ${STEREOVP_SDK_GENERATED_HEA
 
 # The headers as installed, staged in the build tree: in-tree firmware (tests) includes
 # <stereovp/firmware.h> exactly as an installed one does.
-set(STEREOVP_SDK_INCLUDE_DIR ${CMAKE_BINARY_DIR}/sdk/include)
 set(_staged "")
 foreach(h ${STEREOVP_SDK_HEADERS})
   get_filename_component(_n ${h} NAME)

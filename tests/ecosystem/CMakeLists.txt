@@ -23,7 +23,7 @@ add_dependencies(test_firmware_so stereovp)
 # The in-tree scenario's file as is: it includes the drivers' headers by their flat names.
 stereovp_test_firmware(fw_boot_capture SOURCES firmware/boot_capture_so.c
   ${PROJECT_SOURCE_DIR}/sw/scenarios/boot_capture/boot_capture.c)
-target_include_directories(fw_boot_capture PRIVATE ${CMAKE_BINARY_DIR}/sdk/include/stereovp)
+target_include_directories(fw_boot_capture PRIVATE ${STEREOVP_SDK_INCLUDE_DIR}/stereovp)
 stereovp_test_firmware(fw_crash_null SOURCES firmware/crash.c DEFINES CRASH_NULL)
 stereovp_test_firmware(fw_crash_div SOURCES firmware/crash.c DEFINES CRASH_DIV)
 stereovp_test_firmware(fw_crash_stack SOURCES firmware/crash.c DEFINES CRASH_STACK)
@@ -36,3 +36,15 @@ stereovp_test_firmware(fw_missing_symbol SOURCES firmware/missing_symbol.c)
 stereovp_add_test(test_cli_product SOURCES test_cli_product.cpp LIBS nlohmann_json::nlohmann_json
   LABELS cli ecosystem)
 add_dependencies(test_cli_product stereovp stereovp_bash_completion)
+
+# Label "package": install into a prefix inside the build tree, build and run the out-of-tree
+# example against it, build the Debian package and check it holds what the install holds.
+set(_pkg ${CMAKE_CURRENT_SOURCE_DIR}/package.sh)
+set(_prefix ${CMAKE_BINARY_DIR}/tests/package/prefix)
+add_test(NAME package_install COMMAND bash ${_pkg} install ${CMAKE_BINARY_DIR} ${_prefix})
+add_test(NAME package_example COMMAND bash ${_pkg} example ${CMAKE_BINARY_DIR} ${_prefix}
+         ${PROJECT_SOURCE_DIR}/examples/firmware ${CMAKE_BINARY_DIR}/tests/package/example)
+add_test(NAME package_deb COMMAND bash ${_pkg} deb ${CMAKE_BINARY_DIR} ${_prefix} ${CMAKE_BINARY_DIR}/tests/package/deb)
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP stereovp_prefix LABELS "package;ecosystem")
+set_tests_properties(package_example package_deb PROPERTIES FIXTURES_REQUIRED stereovp_prefix
+  LABELS "package;ecosystem" TIMEOUT 300)
