@@ -42,41 +42,45 @@ void write_text(const std::filesystem::path& p, const std::string& text) {
   if (!f) throw InputError("cannot write '" + p.string() + "'");
 }
 
+// The options, each showing the configuration key it sets and that key's built-in default.
+void add_run_options(CLI::App& cmd, RunOptions& o) {
+  const nlohmann::json& d = platform::default_config();
+  auto dflt = [&d](const char* section, const char* key) { return d[section][key].dump(); };
+  cmd.add_option("--config", o.config,
+                 "JSON configuration file (keys: docs/platform.md), e.g. the config.json of an earlier run");
+  cmd.add_option("--left", o.left, "Left camera input: image, printf-pattern sequence, directory or video (input.left)")
+      ->default_str("the built-in scene");
+  cmd.add_option("--right", o.right, "Right camera input, same kinds (input.right)")->default_str("the built-in scene");
+  cmd.add_option("--arch", o.arch, "Architecture 1..5 (pu.arch)")->default_str(dflt("pu", "arch"));
+  cmd.add_option("--core", o.core, "Processing-unit core: rtl (Verilated) or model (golden) (pu.core)")
+      ->type_name("{rtl,model}")
+      ->default_str(d["pu"]["core"].get<std::string>());
+  cmd.add_option("--frames", o.frames, "Processing-unit frames to run (frames)")->default_str(d["frames"].dump());
+  cmd.add_option("--threshold", o.threshold, "Similarity threshold T (pu.threshold; with firmware: SW[7:0])")
+      ->default_str(dflt("pu", "threshold"));
+  std::string builtins;
+  for (const auto& n : platform::firmware_programs()) builtins += (builtins.empty() ? "" : ",") + n;
+  cmd.add_option("--firmware", o.firmware,
+                 "Run a firmware on the board: a built-in program by name, or a firmware shared object built "
+                 "against the SDK by path (firmware.program)")
+      ->type_name("{" + builtins + "}|PATH.so")
+      ->default_str("none");
+  cmd.add_option("--out", o.out, "Output directory (created)")->capture_default_str();
+  cmd.add_option("--set", o.sets, "Configuration override key=value (repeatable; keys: docs/platform.md)")
+      ->type_name("KEY=VALUE");
+  cmd.add_flag("--quiet", o.quiet, "No summary on stdout");
+  cmd.footer(
+      "Example:\n"
+      "  stereovp run --arch 5 --core rtl --frames 2 --out out/run --set clocks.sram_mhz=40\n"
+      "  stereovp run --config out/run/config.json --out out/again   # the same run again");
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Simulate the whole board (cameras, memory controller, PU, VGA)");
-  // Options that set a configuration key show the key's built-in default.
-  const nlohmann::json& d = platform::default_config();
-  auto dflt = [&d](const char* section, const char* key) { return d[section][key].dump(); };
-  cmd->add_option("--config", o->config,
-                  "JSON configuration file (keys: docs/platform.md), e.g. the config.json of an earlier run");
-  cmd->add_option("--left", o->left, "Left camera input: image, printf-pattern sequence, directory or video (input.left)")
-      ->default_str("the built-in scene");
-  cmd->add_option("--right", o->right, "Right camera input, same kinds (input.right)")->default_str("the built-in scene");
-  cmd->add_option("--arch", o->arch, "Architecture 1..5 (pu.arch)")->default_str(dflt("pu", "arch"));
-  cmd->add_option("--core", o->core, "Processing-unit core: rtl (Verilated) or model (golden) (pu.core)")
-      ->type_name("{rtl,model}")
-      ->default_str(d["pu"]["core"].get<std::string>());
-  cmd->add_option("--frames", o->frames, "Processing-unit frames to run (frames)")->default_str(d["frames"].dump());
-  cmd->add_option("--threshold", o->threshold, "Similarity threshold T (pu.threshold; with firmware: SW[7:0])")
-      ->default_str(dflt("pu", "threshold"));
-  std::string builtins;
-  for (const auto& n : platform::firmware_programs()) builtins += (builtins.empty() ? "" : ",") + n;
-  cmd->add_option("--firmware", o->firmware,
-                  "Run a firmware on the board: a built-in program by name, or a firmware shared object built "
-                  "against the SDK by path (firmware.program)")
-      ->type_name("{" + builtins + "}|PATH.so")
-      ->default_str("none");
-  cmd->add_option("--out", o->out, "Output directory (created)")->capture_default_str();
-  cmd->add_option("--set", o->sets, "Configuration override key=value (repeatable; keys: docs/platform.md)")
-      ->type_name("KEY=VALUE");
-  cmd->add_flag("--quiet", o->quiet, "No summary on stdout");
-  cmd->footer(
-      "Example:\n"
-      "  stereovp run --arch 5 --core rtl --frames 2 --out out/run --set clocks.sram_mhz=40\n"
-      "  stereovp run --config out/run/config.json --out out/again   # the same run again");
+  add_run_options(*cmd, *o);
   cmd->callback([o] {
     std::vector<std::string> sets = o->sets;
     nlohmann::json cfg = platform::resolve_config(o->config, sets);

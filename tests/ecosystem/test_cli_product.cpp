@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_command.h"
+#include "scratch_test.h"
 #include "shared_data.h"
 
 namespace fs = std::filesystem;
@@ -20,15 +21,9 @@ using stereovp::testing::slurp;
 
 namespace {
 
-class Product : public ::testing::Test {
+class Product : public stereovp::testing::ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("stereovp_product_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  Product() : ScratchTest("stereovp_product") {}
   stereovp::testing::CommandResult stereovp(const std::string& args) {
     return run_command(stereovp::testing::stereovp_binary().string() + " " + args, dir_);
   }
@@ -36,7 +31,6 @@ class Product : public ::testing::Test {
     std::ifstream f(p);
     return json::parse(f);
   }
-  fs::path dir_;
 };
 
 const char* const kCommands[] = {"scene", "match", "contention", "run", "completion"};

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_command.h"
+#include "scratch_test.h"
 #include "shared_data.h"
 
 namespace fs = std::filesystem;
@@ -23,15 +24,9 @@ constexpr int kExitBadInput = 2, kExitFirmwareFailed = 5;
 
 std::string so(const std::string& name) { return std::string(STEREOVP_TEST_FIRMWARE_DIR) + "/lib" + name + ".so"; }
 
-class FirmwareSo : public ::testing::Test {
+class FirmwareSo : public stereovp::testing::ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("stereovp_fwso_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  FirmwareSo() : ScratchTest("stereovp_fwso") {}
 
   stereovp::testing::CommandResult run(const std::string& firmware, const std::string& out, const std::string& extra = "") {
     return run_command(stereovp::testing::stereovp_binary().string() + " run --quiet --firmware " + firmware +
@@ -52,7 +47,6 @@ class FirmwareSo : public ::testing::Test {
     EXPECT_FALSE(fs::exists(dir_ / "out" / "config.json"));
   }
 
-  fs::path dir_;
 };
 
 TEST_F(FirmwareSo, RunsExactlyAsTheBuiltInProgramItWasBuiltFrom) {
