@@ -6,7 +6,13 @@
 
 #include "hal.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
 extern int fw_check_failures;
+#ifdef __cplusplus
+}
+#endif
 
 #define FW_CHECK(cond, ...)                                                      \
   do {                                                                           \

@@ -52,9 +52,15 @@ extern "C" {
 /* The firmware's entry point: runs on the board's CPU from power-up; returns 0 when it passed. */
 STEREOVP_FIRMWARE_EXPORT int stereovp_firmware_main(void);
 
-/* What stereovp reads to check the ABI before it calls the entry point. */
-extern const uint32_t stereovp_firmware_abi_version;
-STEREOVP_FIRMWARE_ABI_ATTRS const uint32_t stereovp_firmware_abi_version = STEREOVP_FIRMWARE_ABI_VERSION;
+/* What stereovp reads to check the ABI before it calls the entry point. (In C++ a const object
+ * has internal linkage unless defined extern.) */
+#ifdef __cplusplus
+#define STEREOVP_FIRMWARE_ABI_STORAGE extern
+#else
+#define STEREOVP_FIRMWARE_ABI_STORAGE
+#endif
+STEREOVP_FIRMWARE_ABI_STORAGE STEREOVP_FIRMWARE_ABI_ATTRS const uint32_t stereovp_firmware_abi_version =
+    STEREOVP_FIRMWARE_ABI_VERSION;
 
 #ifdef __cplusplus
 }

@@ -1,7 +1,8 @@
 # The ecosystem around the platform: firmware shared objects run with `stereovp run --firmware
-# PATH` (built here against the SDK exactly as an out-of-tree firmware is), the CLI a user meets
-# (help, version, completion, reproducing a run from its config.json), and -- label "package" --
-# installing, the out-of-tree example against the installed SDK and the Debian package.
+# PATH` (label "firmware"; built here against the SDK exactly as an out-of-tree firmware is), the
+# CLI a user meets (label "cli": help, version, completion, a run repeated from its config.json),
+# and -- label "package" -- installing, the out-of-tree example against the installed SDK and the
+# Debian package.
 
 # A firmware shared object built against the SDK target, as examples/firmware builds one
 # against the installed stereovp::firmware.
@@ -17,7 +18,7 @@ function(stereovp_test_firmware name)
 endfunction()
 
 stereovp_add_test(test_firmware_so SOURCES test_firmware_so.cpp LIBS nlohmann_json::nlohmann_json
-  LABELS firmware ecosystem TIMEOUT 900)
+  LABELS firmware TIMEOUT 900)
 target_compile_definitions(test_firmware_so PRIVATE STEREOVP_TEST_FIRMWARE_DIR="${STEREOVP_TEST_FIRMWARE_DIR}")
 add_dependencies(test_firmware_so stereovp)
 # The in-tree scenario's file as is: it includes the drivers' headers by their flat names.
@@ -32,9 +33,10 @@ stereovp_test_firmware(fw_no_entry SOURCES firmware/no_entry.c)
 stereovp_test_firmware(fw_wrong_abi SOURCES firmware/wrong_abi.c)
 stereovp_test_firmware(fw_no_abi SOURCES firmware/no_abi.c)
 stereovp_test_firmware(fw_missing_symbol SOURCES firmware/missing_symbol.c)
+stereovp_test_firmware(fw_cxx SOURCES firmware/cxx_firmware.cpp)
+set_target_properties(fw_cxx PROPERTIES CXX_STANDARD 17)
 
-stereovp_add_test(test_cli_product SOURCES test_cli_product.cpp LIBS nlohmann_json::nlohmann_json
-  LABELS cli ecosystem)
+stereovp_add_test(test_cli_product SOURCES test_cli_product.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(test_cli_product stereovp stereovp_bash_completion)
 
 # Label "package": install into a prefix inside the build tree, build and run the out-of-tree
@@ -45,6 +47,6 @@ add_test(NAME package_install COMMAND bash ${_pkg} install ${CMAKE_BINARY_DIR} $
 add_test(NAME package_example COMMAND bash ${_pkg} example ${CMAKE_BINARY_DIR} ${_prefix}
          ${PROJECT_SOURCE_DIR}/examples/firmware ${CMAKE_BINARY_DIR}/tests/package/example)
 add_test(NAME package_deb COMMAND bash ${_pkg} deb ${CMAKE_BINARY_DIR} ${_prefix} ${CMAKE_BINARY_DIR}/tests/package/deb)
-set_tests_properties(package_install PROPERTIES FIXTURES_SETUP stereovp_prefix LABELS "package;ecosystem")
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP stereovp_prefix LABELS package)
 set_tests_properties(package_example package_deb PROPERTIES FIXTURES_REQUIRED stereovp_prefix
-  LABELS "package;ecosystem" TIMEOUT 300)
+  LABELS package TIMEOUT 300)

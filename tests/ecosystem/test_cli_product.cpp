@@ -7,6 +7,8 @@
 #include <fstream>
 #include <regex>
 #include <set>
+#include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -33,7 +35,20 @@ class Product : public stereovp::testing::ScratchTest {
   }
 };
 
-const char* const kCommands[] = {"scene", "match", "contention", "run", "completion"};
+// The subcommands the top-level help lists (every one, including ones added later).
+std::vector<std::string> subcommands(const std::string& help) {
+  std::vector<std::string> v;
+  const auto at = help.find("Subcommands:\n");
+  if (at == std::string::npos) return v;
+  std::istringstream lines(help.substr(at + 13));
+  for (std::string line; std::getline(lines, line) && line.rfind("  ", 0) == 0;) {
+    std::istringstream words(line);
+    std::string name;
+    words >> name;
+    v.push_back(name);
+  }
+  return v;
+}
 
 TEST_F(Product, VersionNamesTheRevisionAndTheLibraries) {
   const auto r = stereovp("--version");
@@ -48,9 +63,11 @@ TEST_F(Product, VersionNamesTheRevisionAndTheLibraries) {
 TEST_F(Product, EveryHelpListsItsOptionsWithAnExampleAndSpeaksOfTheProductOnly) {
   const auto top = stereovp("--help");
   ASSERT_EQ(top.status, 0);
-  for (const char* c : kCommands) {
-    EXPECT_NE(top.out.find(std::string("  ") + c + " "), std::string::npos) << c;
-    const auto h = stereovp(std::string(c) + " --help");
+  const std::vector<std::string> commands = subcommands(top.out);
+  for (const char* c : {"scene", "match", "contention", "run", "completion"})
+    EXPECT_NE(std::find(commands.begin(), commands.end(), c), commands.end()) << c << "\n" << top.out;
+  for (const auto& c : commands) {
+    const auto h = stereovp(c + " --help");
     ASSERT_EQ(h.status, 0) << c;
     EXPECT_NE(h.out.find("Example:\n  "), std::string::npos) << h.out;
     EXPECT_EQ(h.out.find("issue"), std::string::npos) << h.out;

@@ -91,6 +91,12 @@ TEST_F(FirmwareSo, ARunIsReproducedFromItsConfigJsonInAnotherDirectory) {
     EXPECT_EQ(slurp(dir_ / "a" / f), slurp(dir_ / "b" / f)) << f;
 }
 
+TEST_F(FirmwareSo, AFirmwareInCxxLinksAgainstTheSameSdk) {
+  const auto r = run(so("fw_cxx"), "out", "--set log.modules.firmware=info");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE((r.out + r.err).find("cxx_firmware: BOARD.FRAMES = 3"), std::string::npos) << r.out << r.err;
+}
+
 TEST_F(FirmwareSo, AFailingProgramFailsAsABuiltInDoes) {
   const auto r = run(so("fw_returns_3"), "out");
   EXPECT_EQ(r.status, kExitFirmwareFailed) << r.err;
