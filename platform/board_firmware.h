@@ -1,6 +1,6 @@
 #pragma once
 // The board's firmware side (docs/firmware.md): the MMIO router with one register block per
-// instance of the register map (platform/regmap.json), the interrupt controller, the two I2C
+// instance of the register map (platform/regmap.rdl), the interrupt controller, the two I2C
 // masters with their buses to the cameras' two-wire slaves, the spare-port copy engine, and the
 // firmware runner executing one scenario from sw/scenarios/. Each block is a model in its own
 // room (models/pu/pu_regs.h, models/memctrl/memctrl_regs.h, models/camera/camif_regs.h,

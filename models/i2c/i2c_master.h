@@ -43,7 +43,7 @@ namespace stereovp::i2c {
 using ps_t = uint64_t;
 
 namespace bits {
-// The register map's field masks (platform/regmap.json, block type "i2c").
+// The register map's field masks (platform/regmap.rdl, block type "i2c").
 namespace rm = regmap::i2c;
 constexpr uint32_t kCtrlEn = rm::CTRL_EN_MASK;
 constexpr uint32_t kCtrlIen = rm::CTRL_IEN_MASK;

@@ -4,10 +4,10 @@
 # independent, to be linked into a firmware shared object). The HAL is not in it: the stereovp
 # executable provides the HAL functions when it loads the firmware.
 
-# The generated register header the SDK ships. The generator's outputs may move: this variable
-# and target are the one place that says where it comes from.
-set(STEREOVP_SDK_GENERATED_HEADERS ${STEREOVP_GENERATED_DIR}/stereovp_regs.h)
-set(STEREOVP_SDK_GENERATED_TARGET stereovp_regmap)
+# The generated register headers the SDK ships (the firmware's stereovp_regs.h over
+# peakrdl-cheader's stereovp_regmap.h, committed in platform/generated/): this variable is the one
+# place that says where they come from.
+set(STEREOVP_SDK_GENERATED_HEADERS ${STEREOVP_REGMAP_DIR}/stereovp_regs.h ${STEREOVP_REGMAP_DIR}/stereovp_regmap.h)
 
 set(STEREOVP_SDK_HEADERS
     ${CMAKE_CURRENT_SOURCE_DIR}/firmware.h
@@ -29,7 +29,7 @@ add_custom_command(
   OUTPUT ${_staged}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${STEREOVP_SDK_INCLUDE_DIR}/stereovp
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${STEREOVP_SDK_HEADERS} ${STEREOVP_SDK_INCLUDE_DIR}/stereovp/
-  DEPENDS ${STEREOVP_SDK_HEADERS} ${STEREOVP_SDK_GENERATED_TARGET}
+  DEPENDS ${STEREOVP_SDK_HEADERS}
   COMMENT "Staging the firmware SDK headers"
   VERBATIM)
 add_custom_target(stereovp_sdk_headers DEPENDS ${_staged})

@@ -13,7 +13,7 @@ fail() { echo "package.sh $mode: $*" >&2; exit 1; }
 required=(
   bin/stereovp
   include/stereovp/firmware.h include/stereovp/firmware_abi.h include/stereovp/hal.h
-  include/stereovp/stereovp_regs.h include/stereovp/stereo_app.h include/stereovp/fw_check.h
+  include/stereovp/stereovp_regs.h include/stereovp/stereovp_regmap.h include/stereovp/stereo_app.h include/stereovp/fw_check.h
   include/stereovp/board.h include/stereovp/pu.h include/stereovp/memctrl.h include/stereovp/vga.h
   lib/libstereovp_fw.a
   lib/cmake/stereovp/stereovpConfig.cmake lib/cmake/stereovp/stereovpConfigVersion.cmake
