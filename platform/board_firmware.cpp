@@ -14,6 +14,7 @@
 #include "bus/router.h"
 #include "camera/camif_regs.h"
 #include "cpu/firmware_runner.h"
+#include "firmware_loader.h"
 #include "golden/errors.h"
 #include "i2c/d5m_i2c_slave.h"
 #include "i2c/i2c_bus.h"
@@ -25,7 +26,6 @@
 #include "pu/pu_regs.h"
 #include "time/sc_now.h"
 #include "regmap_gen.h"
-#include "scenarios/registry.h"
 #include "traffic/copy_engine.h"
 #include "vga/vga_regs.h"
 
@@ -38,26 +38,12 @@ using timing::ps_t;
 namespace rm = regmap;
 namespace lines = regmap::irq_lines;
 
-std::vector<std::string> firmware_programs() {
-  std::vector<std::string> v;
-  for (std::size_t i = 0; i < sw::kNumScenarios; ++i) v.push_back(sw::kScenarios[i].name);
-  return v;
-}
-
 namespace {
 
 namespace port = mem::port;
 
 int line(uint32_t mask) { return __builtin_ctz(mask); }
 
-// Throws InputError for an unknown program (the message lists the known ones).
-const sw::ScenarioEntry& find_program(const std::string& program) {
-  for (std::size_t i = 0; i < sw::kNumScenarios; ++i)
-    if (program == sw::kScenarios[i].name) return sw::kScenarios[i];
-  std::string known;
-  for (const auto& n : firmware_programs()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("unknown firmware program '" + program + "' (known: " + known + ")");
-}
 
 mem::AsyncFifo& spare_fifo(const FirmwareBoardParts& p, int q) {
   if (!p.fifo[size_t(q)]) throw std::logic_error("board: the spare ports need their FIFOs");
@@ -149,7 +135,7 @@ struct FirmwareBoard::Impl : bus::CatchUp {
     s.regs = std::make_unique<i2c::I2cRegs>(("i2c_" + side + "_regs").c_str(), *s.core);
   }
 
-  void start_runner(const sw::ScenarioEntry& entry, double quantum_us, double watchdog_s) {
+  void start_runner(const FirmwareProgram& entry, double quantum_us, double watchdog_s) {
     cpu::FirmwareRunner::Config rc;
     rc.program = entry.name;
     rc.quantum = sc_core::sc_time(quantum_us, sc_core::SC_US);
@@ -203,7 +189,7 @@ struct FirmwareBoard::Impl : bus::CatchUp {
 
 FirmwareBoard::FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us,
                              double watchdog_s) {
-  const sw::ScenarioEntry& entry = find_program(program);
+  const FirmwareProgram entry = find_firmware(program);  // a built-in or a shared object
   impl_ = std::make_unique<Impl>(parts);
   impl_->start_runner(entry, quantum_us, watchdog_s);
   impl_->map_blocks();
@@ -247,6 +233,8 @@ FirmwareBoard::DispFrame FirmwareBoard::disparity_frame(uint32_t n) const {
 
 bool FirmwareBoard::firmware_done() const { return impl_->runner->finished(); }
 int FirmwareBoard::exit_code() const { return impl_->runner->exit_code(); }
+const std::string& FirmwareBoard::crash() const { return impl_->runner->crash(); }
+double FirmwareBoard::finish_us() const { return double(impl_->runner->finish_ps()) / 1e6; }
 bool FirmwareBoard::failed() const { return !firmware_done() || exit_code() != 0; }
 
 bool FirmwareBoard::quiescent() {
@@ -263,6 +251,7 @@ json FirmwareBoard::stats() const {
   j["finished"] = m.runner->finished();
   j["exit_code"] = m.runner->exit_code();
   j["finish_us"] = double(m.runner->finish_ps()) / 1e6;
+  if (!m.runner->crash().empty()) j["crash"] = m.runner->crash();  // then finish_us is the crash's time
   j["reads"] = rs.reads;
   j["writes"] = rs.writes;
   j["bus_errors_seen"] = rs.bus_errors;

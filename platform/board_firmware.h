@@ -53,14 +53,11 @@ struct FirmwareBoardParts {
   std::function<uint64_t()> torn_frames;  // the board's torn-frame check (BOARD.TORN_FRAMES)
 };
 
-// Names of the firmware programs linked into stereovp (sw/scenarios/<name>/).
-std::vector<std::string> firmware_programs();
-
 class FirmwareBoard {
  public:
   // Builds the MMIO side; its blocks install their gates on the cameras, PU and VGA. The
   // controller's port hooks are the board's to install (port_hooks()).
-  // Throws InputError for an unknown program (the message lists the known ones).
+  // Throws InputError for an unknown program or a firmware that cannot be loaded (firmware_loader.h).
   // watchdog_s: wall seconds of firmware code without a HAL call that ends the process (0 = off).
   FirmwareBoard(const FirmwareBoardParts& parts, const std::string& program, double quantum_us, double watchdog_s);
   ~FirmwareBoard();
@@ -85,6 +82,9 @@ class FirmwareBoard {
 
   bool firmware_done() const;
   int exit_code() const;
+  // Empty unless the firmware's own code faulted (what it was); finish_us() is then its time.
+  const std::string& crash() const;
+  double finish_us() const;
   // Everything the firmware started has finished (the board may stop once the firmware is done).
   bool quiescent();
   nlohmann::json stats() const;

@@ -1,5 +1,7 @@
 #include "firmware_control.h"
 
+#include <cstdio>
+
 namespace stereovp::platform {
 
 namespace port = mem::port;
@@ -55,7 +57,11 @@ void FirmwareControl::report(BoardResult& res) const {
   res.stats["firmware"]["program"] = program;
   res.firmware_failed = fw_->failed();
   res.firmware_exit = fw_->exit_code();
-  if (!fw_->firmware_done())
+  if (!fw_->crash().empty()) {
+    char at[64];
+    std::snprintf(at, sizeof at, " in its own code at %.3f us simulated", fw_->finish_us());
+    res.firmware_message = "firmware " + program + " crashed: " + fw_->crash() + at + "; the board stopped there";
+  } else if (!fw_->firmware_done())
     res.firmware_message = "firmware " + program + " did not return before the simulated-time limit of " +
                            std::to_string(cfg_.firmware.time_limit_ms) + " ms";
   else if (fw_->exit_code() != 0)
