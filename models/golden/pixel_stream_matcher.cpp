@@ -29,6 +29,8 @@ PixelStreamMatcher::PixelStreamMatcher(int width, int height, const MatchParams&
     stride_ = (params.range + kernel_->lanes - 1) / kernel_->lanes * kernel_->lanes;
     col16_sad_.assign(size_t(width) * size_t(stride_), 0);
     col16_sim_.assign(size_t(width) * size_t(stride_), 0);
+    win16_sad_.assign(size_t(stride_), 0);
+    win16_sim_.assign(size_t(stride_), 0);
     // The kernel reads whole vectors of mirrored right pixels: up to stride_ bytes past a row.
     right_mirror_.assign(n + size_t(stride_), 0);
     return;
@@ -41,27 +43,14 @@ PixelStreamMatcher::PixelStreamMatcher(int width, int height, const MatchParams&
   sum_sim_.assign(size_t(params.range), 0);
 }
 
-// The vector path: pixel (x_, y_) is in; its column for every d, then (once w columns are in)
-// output pixel (x_ - r, y_ - r).
-void PixelStreamMatcher::column_select16() {
-  const int w = p_.window, W = width_, c = x_, row = y_;
-  uint16_t* cs = &col16_sad_[size_t(c) * size_t(stride_)];
-  uint16_t* cm = &col16_sim_[size_t(c) * size_t(stride_)];
-  // rn[d] == right(row, c - d), read forward from the mirrored row.
-  auto left = [&](int y) { return int(left_[size_t(y) * size_t(W) + size_t(c)]); };
-  auto mirror = [&](int y) { return &right_mirror_[size_t(y) * size_t(W) + size_t(W - 1 - c)]; };
-  if (row == w - 1) {  // the first full window: from scratch
-    std::fill(cs, cs + stride_, uint16_t(0));
-    std::fill(cm, cm + stride_, uint16_t(0));
-    for (int y = 0; y < w; ++y) kernel_->column(left(y), mirror(y), 0, nullptr, p_.threshold, stride_, cs, cm);
-  } else {
-    kernel_->column(left(row), mirror(row), left(row - w), mirror(row - w), p_.threshold, stride_, cs, cm);
-  }
-  if (c < w - 1) return;
-  const int x = c - r_, y = row - r_;
-  const int n = std::min(p_.range - 1, x - r_) + 1;  // candidates 0 .. n-1
-  const size_t first = size_t(c - w + 1) * size_t(stride_);
-  out_[size_t(y) * size_t(W) + size_t(x)] = kernel_->select(&col16_sad_[first], &col16_sim_[first], w, stride_, n);
+// The vector path: pixels c0 .. c1-1 of row y_ are in; their columns for every d and (from
+// column w - 1 on) output pixels c - r of row y_ - r.
+void PixelStreamMatcher::run16(int c0, int c1) {
+  const StreamRow row{left_.data(),      right_mirror_.data(), width_,            p_.window,
+                      p_.range,          p_.threshold,         stride_,           y_,
+                      col16_sad_.data(), col16_sim_.data(),    win16_sad_.data(), win16_sim_.data(),
+                      &out_[size_t(y_ - r_) * size_t(width_)]};
+  kernel_->run(row, c0, c1);
 }
 
 void PixelStreamMatcher::reset() {
@@ -146,24 +135,33 @@ void PixelStreamMatcher::select(int c, int row) {
   out_[size_t(y) * size_t(width_) + size_t(x)] = uint8_t(best & 0xFF);
 }
 
-void PixelStreamMatcher::push(uint8_t left, uint8_t right) {
-  if (y_ >= height_) return;  // past the frame: ignored until reset()
-  const size_t i = size_t(y_) * size_t(width_) + size_t(x_);
-  left_[i] = left;
-  right_mirror_[size_t(y_) * size_t(width_) + size_t(width_ - 1 - x_)] = right;
-  if (kernel_) {
-    if (y_ >= p_.window - 1) column_select16();
-  } else {
-    right_[i] = right;
+void PixelStreamMatcher::push(const uint8_t* left, const uint8_t* right, size_t n) {
+  while (n > 0 && y_ < height_) {  // past the frame: ignored until reset()
+    // The rest of this row, or of the pixels given.
+    const int run = int(std::min(n, size_t(width_ - x_)));
+    const size_t row = size_t(y_) * size_t(width_);
+    std::copy(left, left + run, &left_[row + size_t(x_)]);
+    for (int i = 0; i < run; ++i) right_mirror_[row + size_t(width_ - 1 - x_ - i)] = right[i];
+    if (!kernel_) std::copy(right, right + run, &right_[row + size_t(x_)]);
     if (y_ >= p_.window - 1) {
-      column(x_, y_);
-      if (x_ >= p_.window - 1) select(x_, y_);
+      if (kernel_) {
+        run16(x_, x_ + run);
+      } else {
+        for (int c = x_; c < x_ + run; ++c) {
+          column(c, y_);
+          if (c >= p_.window - 1) select(c, y_);
+        }
+      }
     }
-  }
-  ++pushed_;
-  if (++x_ == width_) {
-    x_ = 0;
-    ++y_;
+    left += run;
+    right += run;
+    n -= size_t(run);
+    pushed_ += uint64_t(run);
+    x_ += run;
+    if (x_ == width_) {
+      x_ = 0;
+      ++y_;
+    }
   }
 }
 

@@ -4,10 +4,13 @@
 // them, and disparity (x, y) is final as soon as pixel (x + r, y + r) is in -- which is what lets
 // the model core emit each output pixel at the same clock as the RTL (its pipeline latency is
 // r*W + r + 4 steps, so that pixel has always arrived). Per pixel it updates the column sums of
-// SAD and SIM for every d (the golden matcher's row-major loop turned column-major), then sums w
-// columns and takes the minimum of packed (SAD, w*w - SIM, d) keys, so the tie rule is exact.
-// For w <= 15 that runs over d in 16-bit vector lanes (stream_kernel.inc, the instruction set
-// SadMatcher::kernel_name() names at construction); wider windows use the scalar 32-bit loops.
+// SAD and SIM for every d (the golden matcher's row-major loop turned column-major), moves the
+// running window sums along the row (add the new column, drop the one w back) and takes the
+// minimum of packed (SAD, w*w - SIM, d) keys, so the tie rule is exact. For w <= 15 that runs
+// over d in 16-bit vector lanes, one kernel call per run of pixels within a row (stream_kernel.inc,
+// the instruction set SadMatcher::kernel_name() names at construction); wider windows use the
+// scalar 32-bit loops.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -22,7 +25,9 @@ class PixelStreamMatcher {
   PixelStreamMatcher(int width, int height, const MatchParams& params);
 
   void reset();  // a new frame
-  void push(uint8_t left, uint8_t right);
+  void push(uint8_t left, uint8_t right) { push(&left, &right, 1); }
+  // The next n pixel pairs in raster order (the processing unit's batch: one call, not n).
+  void push(const uint8_t* left, const uint8_t* right, size_t n);
   uint64_t pushed() const { return pushed_; }
 
   // The output frame (W x H, border pixels 0); pixel (x, y) is final once pixel
@@ -33,7 +38,7 @@ class PixelStreamMatcher {
   const char* kernel_name() const { return kernel_ ? kernel_->name : "scalar"; }
 
  private:
-  void column_select16();
+  void run16(int c0, int c1);
   void column(int c, int row);
   void select(int c, int row);
   int width_, height_;
@@ -49,6 +54,7 @@ class PixelStreamMatcher {
   const StreamKernel* kernel_ = nullptr;
   int stride_ = 0;                              // lanes per column: the range padded to whole vectors
   std::vector<uint16_t> col16_sad_, col16_sim_;  // [column][stride]
+  std::vector<uint16_t> win16_sad_, win16_sim_;  // [stride]: running window sums along the row
 };
 
 }  // namespace stereovp::golden

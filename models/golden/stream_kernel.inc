@@ -4,7 +4,7 @@
 // AVX2 and AVX-512BW code. Wrap-around in the unsigned accumulators is intended and exact.
 #include <cstdint>
 #include <cstring>
-#if defined(__AVX2__)
+#if defined(__AVX2__) || defined(__SSE4_1__)
 #include <immintrin.h>
 #endif
 
@@ -62,11 +62,16 @@ inline i16v absdiff(int16_t l, const uint8_t* r) {
   return d < 0 ? -d : d;
 }
 
-// Horizontal minimum by halving (each step a native or narrower vector).
+// Horizontal minimum by halving (each step a native or narrower vector); the last eight lanes
+// in one phminposuw where SSE4.1 has it.
 template <int N>
 inline uint16_t hmin(const typename Vec<uint16_t, N>::v& v) {
   if constexpr (N == 1) {
     return v[0];
+#if defined(__SSE4_1__)
+  } else if constexpr (N == 8) {
+    return uint16_t(_mm_cvtsi128_si32(_mm_minpos_epu16(__m128i(v))));
+#endif
   } else {
     using H = typename Vec<uint16_t, N / 2>::v;
     const H lo = load<H>(&v), hi = load<H>(reinterpret_cast<const char*>(&v) + sizeof(H));
@@ -74,66 +79,106 @@ inline uint16_t hmin(const typename Vec<uint16_t, N>::v& v) {
   }
 }
 
-void column(int l_new, const uint8_t* r_new, int l_old, const uint8_t* r_old, int threshold, int stride,
-            uint16_t* col_sad, uint16_t* col_sim) {
-  const int16_t t = int16_t(threshold), ln = int16_t(l_new), lo = int16_t(l_old);
-  for (int k = 0; k < stride; k += kLanes) {
-    u16v s = load<u16v>(col_sad + k), m = load<u16v>(col_sim + k);
-    const i16v an = absdiff(ln, r_new + k);
-    s += u16v(an);
-    m -= u16v(an < t);  // a comparison gives -1 where true
-    if (r_old) {
-      const i16v ao = absdiff(lo, r_old + k);
-      s -= u16v(ao);
-      m += u16v(ao < t);
-    }
-    store(col_sad + k, s);
-    store(col_sim + k, m);
-  }
-}
+inline u16v vmin(const u16v& a, const u16v& b) { return a < b ? a : b; }
 
-// The minimum key (SAD, w*w - SIM, d) in two 16-bit passes: the smallest SAD, then among the
-// candidates with that SAD the smallest (w*w - SIM) << 7 | d -- the same lexicographic order.
-template <int WIN>  // 0: the window at run time
-uint8_t select_t(const uint16_t* col_sad, const uint16_t* col_sim, int window, int stride, int n) {
-  const int w = WIN > 0 ? WIN : window;
+// The row loop with N vector steps per column known at compile time (0: stride / kLanes at run
+// time). The running window sums stay in locals across the columns of one call.
+template <int N>
+void run_t(const StreamRow& a, int c0, int c1) {
+  constexpr int kArr = N > 0 ? N : kMaxSteps;
+  const int steps = N > 0 ? N : a.stride / kLanes;
+  const int w = a.window, W = a.width, r = (w - 1) / 2, stride = a.stride, row = a.row;
+  const int16_t t = int16_t(a.threshold);
+  const bool first = row == w - 1;  // the first full window: column sums from scratch
+  u16v ws[kArr], wm[kArr];
+  for (int i = 0; i < steps; ++i) {
+    ws[i] = load<u16v>(a.win_sad + i * kLanes);
+    wm[i] = load<u16v>(a.win_sim + i * kLanes);
+  }
   u16v iota;
   for (int i = 0; i < kLanes; ++i) iota[i] = uint16_t(i);
-  u16v sads[kMaxSteps], lows[kMaxSteps];
-  u16v sad_min = ~u16v{};
-  int steps = 0;
-  for (int k = 0; k < n; k += kLanes, ++steps) {  // only steps holding a candidate
-    u16v s = load<u16v>(col_sad + k), m = load<u16v>(col_sim + k);
-    for (int j = 1; j < w; ++j) {
-      s += load<u16v>(col_sad + j * stride + k);
-      m += load<u16v>(col_sim + j * stride + k);
+  const uint16_t low_base = uint16_t(w * w << 7);  // (w*w - SIM) << 7 | d, SIM = 0
+  for (int c = c0; c < c1; ++c) {
+    uint16_t* cs = a.col_sad + c * stride;
+    uint16_t* cm = a.col_sim + c * stride;
+    // rn[d] == right(y, c - d), read forward from the mirrored row.
+    const uint8_t* mirror_c = a.mirror + (W - 1 - c);
+    u16v ns[kArr], nm[kArr];
+    if (first) {
+      for (int i = 0; i < steps; ++i) ns[i] = nm[i] = u16v{};
+      for (int y = 0; y < w; ++y) {
+        const int16_t l = int16_t(a.left[y * W + c]);
+        for (int i = 0; i < steps; ++i) {
+          const i16v an = absdiff(l, mirror_c + y * W + i * kLanes);
+          ns[i] += u16v(an);
+          nm[i] -= u16v(an < t);  // a comparison gives -1 where true
+        }
+      }
+    } else {
+      const int16_t ln = int16_t(a.left[row * W + c]), lo = int16_t(a.left[(row - w) * W + c]);
+      const uint8_t* rn = mirror_c + row * W;
+      const uint8_t* ro = mirror_c + (row - w) * W;
+      for (int i = 0; i < steps; ++i) {
+        const i16v an = absdiff(ln, rn + i * kLanes), ao = absdiff(lo, ro + i * kLanes);
+        ns[i] = load<u16v>(cs + i * kLanes) + u16v(an) - u16v(ao);
+        nm[i] = load<u16v>(cm + i * kLanes) - u16v(an < t) + u16v(ao < t);
+      }
     }
-    const u16v d = iota + uint16_t(k);
-    // Not a candidate: SAD 0xFFFF, above any real one (<= 225 * 255).
-    s |= u16v(d >= uint16_t(n));
-    sads[steps] = s;
-    lows[steps] = (uint16_t(w * w << 7) | d) - (m << 7);  // <= 225 << 7 | 127
-    sad_min = s < sad_min ? s : sad_min;
+    for (int i = 0; i < steps; ++i) {
+      store(cs + i * kLanes, ns[i]);
+      store(cm + i * kLanes, nm[i]);
+    }
+    // The window sums along the row: columns c - w + 1 .. c (every lane, garbage ones too, so
+    // that the valid lanes stay exact in modular arithmetic).
+    if (c == 0) {
+      for (int i = 0; i < steps; ++i) ws[i] = ns[i], wm[i] = nm[i];
+    } else if (c < w) {
+      for (int i = 0; i < steps; ++i) ws[i] += ns[i], wm[i] += nm[i];
+    } else {
+      const uint16_t* os = cs - w * stride;
+      const uint16_t* om = cm - w * stride;
+      for (int i = 0; i < steps; ++i) {
+        ws[i] += ns[i] - load<u16v>(os + i * kLanes);
+        wm[i] += nm[i] - load<u16v>(om + i * kLanes);
+      }
+    }
+    if (c < w - 1) continue;
+    // The minimum key (SAD, w*w - SIM, d) in two 16-bit passes: the smallest SAD, then among
+    // the candidates with that SAD the smallest (w*w - SIM) << 7 | d -- the same order.
+    const int n = c - w + 2 < a.range ? c - w + 2 : a.range;  // candidates 0 .. n-1
+    u16v sads[kArr];
+    u16v sad_min = ~u16v{};
+    for (int i = 0; i < steps; ++i) {
+      sads[i] = ws[i];
+      // Not a candidate: SAD 0xFFFF, above any real one (<= 225 * 255).
+      if (n < stride) sads[i] |= u16v((iota + uint16_t(i * kLanes)) >= uint16_t(n));
+      sad_min = vmin(sads[i], sad_min);
+    }
+    const uint16_t best_sad = hmin<kLanes>(sad_min);
+    u16v low_min = ~u16v{};
+    for (int i = 0; i < steps; ++i) {
+      const u16v low = ((iota + uint16_t(i * kLanes)) | low_base) - (wm[i] << 7);  // <= 225 << 7 | 127
+      low_min = vmin(low | ~u16v(sads[i] == best_sad), low_min);
+    }
+    a.out[c - r] = uint8_t(hmin<kLanes>(low_min) & 0x7F);
   }
-  const uint16_t best_sad = hmin<kLanes>(sad_min);
-  u16v low_min = ~u16v{};
   for (int i = 0; i < steps; ++i) {
-    const u16v low = sads[i] == best_sad ? lows[i] : ~u16v{};
-    low_min = low < low_min ? low : low_min;
+    store(a.win_sad + i * kLanes, ws[i]);
+    store(a.win_sim + i * kLanes, wm[i]);
   }
-  return uint8_t(hmin<kLanes>(low_min) & 0x7F);
 }
 
-uint8_t select(const uint16_t* col_sad, const uint16_t* col_sim, int window, int stride, int n) {
-  switch (window) {
-    case 3: return select_t<3>(col_sad, col_sim, window, stride, n);
-    case 5: return select_t<5>(col_sad, col_sim, window, stride, n);
-    default: return select_t<0>(col_sad, col_sim, window, stride, n);
+void run(const StreamRow& a, int c0, int c1) {
+  switch (a.stride / kLanes) {
+    case 1: return run_t<1>(a, c0, c1);
+    case 2: return run_t<2>(a, c0, c1);
+    case 4: return run_t<4>(a, c0, c1);
+    default: return run_t<0>(a, c0, c1);
   }
 }
 
 }  // namespace
 
-extern const StreamKernel kStreamKernel{SVP_STR(SVP_ISA), kLanes, column, select};
+extern const StreamKernel kStreamKernel{SVP_STR(SVP_ISA), kLanes, run};
 
 }  // namespace stereovp::golden::SVP_ISA

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "pu/pu_model_core.h"
-
 namespace stereovp::pu {
 
 using mem::AsyncFifo;
@@ -64,6 +62,7 @@ class PuFifoDriver::Side : public mem::SideSchedule {
 PuFifoDriver::PuFifoDriver(const Config& cfg, AsyncFifo* left, AsyncFifo* right, AsyncFifo* out)
     : cfg_(cfg), edge_(cfg.clk), left_(left), right_(right), out_(out), core_(make_pu_core(cfg.arch, cfg.core)) {
   if (!left || !right || !out) throw std::invalid_argument("PU driver needs three FIFOs");
+  model_ = dynamic_cast<PuModelCore*>(core_.get());
   for (AsyncFifo* f : {left, right})
     if (f->clock(AsyncFifo::kRead).hz != cfg.clk.hz || f->clock(AsyncFifo::kRead).phase_ps != cfg.clk.phase_ps)
       throw std::invalid_argument("PU driver: input FIFO " + f->config().name + " does not read on the PU clock");
@@ -201,46 +200,86 @@ bool PuFifoDriver::settled_not_full(AsyncFifo* f, uint64_t writes, uint64_t c, u
 }
 
 void PuFifoDriver::run_ahead() {
-  // Only inside a frame (a start, a reset or an idle edge asks the board: at the pace), only on
-  // the cores that advance by step() alone, and in batches: the input FIFOs hold at most `depth`
-  // words, so a batch is bounded by about 4 * depth edges anyway.
+  // Only inside a frame (a start, a reset or an idle edge asks the board: at the pace), and in
+  // batches: the input FIFOs hold at most `depth` words, so a batch is bounded by about
+  // 4 * depth edges anyway.
   constexpr uint64_t kMaxAhead = 4096;
-  if (ahead_head_ >= 1024) {  // drop the published prefix
-    busy_ahead_.erase(busy_ahead_.begin(), busy_ahead_.begin() + std::ptrdiff_t(ahead_head_));
-    ahead_head_ = 0;
-  }
   while (sim_running_ && sim_edge_ < next_edge_ + kMaxAhead) {
     const uint64_t c = sim_edge_;
     if (c < 3) return;
     if (!settled_not_empty(left_, l_reads_, c, l_writes_seen_) || !settled_not_empty(right_, r_reads_, c, r_writes_seen_) ||
         !settled_not_full(out_, o_writes_, c, o_reads_seen_))
       return;
+    if (model_) {
+      run_settled(c, next_edge_ + kMaxAhead - c);
+      continue;
+    }
     in_.l_empty = in_.r_empty = in_.o_full = false;
     const EdgeResult r = step_core(c, true);
-    busy_ahead_.push_back(r.out.busy ? 1 : 0);
+    if (!r.out.busy) throw std::logic_error("PU driver: an edge run ahead inside a frame was not busy");
     ++edges_ahead_;
-    if (r.frame_ended) {
-      sim_running_ = false;
-      done_ahead_ = true;
-      done_record_ = current_;
-      done_record_.done_edge = c;
-      done_record_.stall_cycles = r.stall_count;
-    }
     ++sim_edge_;
+    if (r.frame_ended) end_frame_ahead(c, r.stall_count);
   }
 }
 
-void PuFifoDriver::publish_to(uint64_t to) {
-  // Edge by edge as cycle() would have made them: an edge's accesses and busy cycle become
-  // visible, then (at the frame's last edge, with next_edge_ still on it) the frame's end.
-  for (; next_edge_ < to; ++next_edge_) {
-    busy_cycles_ += busy_ahead_[ahead_head_++];
-    publish_edge_ = next_edge_ + 1;
-    if (done_ahead_ && done_record_.done_edge == next_edge_) {
-      done_ahead_ = false;
-      finish_frame(done_record_);
-    }
+// Edges c .. are settled as long as the PU's own reads stay below the writes seen and its writes
+// leave room against the reads seen: the run stops at the edge where a count must be looked up
+// again, as the edge-by-edge loop above would.
+void PuFifoDriver::run_settled(uint64_t c, uint64_t max_edges) {
+  PuModelCore::SettledRun& s = settled_;
+  // A word takes at least one edge: no more than max_edges of them can be read.
+  const uint64_t reads = std::min({l_writes_seen_ - l_reads_, r_writes_seen_ - r_reads_, max_edges});
+  l_heads_.resize(reads);
+  r_heads_.resize(reads);
+  for (uint64_t i = 0; i < reads; ++i) {
+    l_heads_[i] = left_->word(l_reads_ + i);
+    r_heads_[i] = right_->word(r_reads_ + i);
   }
+  s.l_words = l_heads_.data();
+  s.r_words = r_heads_.data();
+  s.max_edges = max_edges;
+  s.max_reads = reads;
+  s.max_writes = out_->config().depth - (o_writes_ - o_reads_seen_);
+  model_->run_settled(s);
+  for (size_t i = 0; i < s.read_edges.size(); ++i) {
+    left_side_->log(c + s.read_edges[i], l_heads_[i], true);
+    right_side_->log(c + s.read_edges[i], r_heads_[i], true);
+  }
+  for (size_t i = 0; i < s.write_edges.size(); ++i) out_side_->log(c + s.write_edges[i], s.write_words[i], false);
+  l_reads_ += s.read_edges.size();
+  r_reads_ += s.read_edges.size();
+  o_writes_ += s.write_edges.size();
+  edges_ahead_ += s.edges;
+  sim_edge_ += s.edges;
+  if (s.frame_ended) end_frame_ahead(sim_edge_ - 1, model_->outputs().stall_count);
+}
+
+void PuFifoDriver::end_frame_ahead(uint64_t done_edge, uint64_t stall_count) {
+  sim_running_ = false;
+  done_ahead_ = true;
+  done_record_ = current_;
+  done_record_.done_edge = done_edge;
+  done_record_.stall_cycles = stall_count;
+}
+
+void PuFifoDriver::publish_to(uint64_t to) {
+  if (to <= next_edge_) return;
+  // As cycle() would have made them, edge by edge: an edge's accesses and busy cycle become
+  // visible, then (at the frame's last edge, with next_edge_ still on it) the frame's end. Every
+  // edge run ahead is busy, so only the frame's end needs an edge of its own.
+  if (done_ahead_ && done_record_.done_edge < to) {
+    const uint64_t e = done_record_.done_edge;
+    busy_cycles_ += e + 1 - next_edge_;
+    next_edge_ = e;
+    publish_edge_ = e + 1;
+    done_ahead_ = false;
+    finish_frame(done_record_);
+    next_edge_ = e + 1;
+  }
+  busy_cycles_ += to - next_edge_;
+  publish_edge_ = to;
+  next_edge_ = to;
 }
 
 uint64_t PuFifoDriver::advance() {

@@ -19,7 +19,9 @@
 // and the controller's code per batch instead of per cycle). What it computes ahead is *published*
 // only at the controller's pace -- its FIFO accesses, busy cycles and the frame's end become
 // visible exactly when the cycle-by-cycle driver would have produced them -- so every FIFO, the
-// controller and the board see the same sequence of events as without run-ahead.
+// controller and the board see the same sequence of events as without run-ahead. The model core
+// runs those edges as counters (PuModelCore::run_settled: up to the edge where a flag would need
+// looking up again), the Verilated core edge by edge.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -27,6 +29,7 @@
 #include <vector>
 
 #include "fifo/async_fifo.h"
+#include "pu/pu_model_core.h"
 #include "pu/pu_rtl_direct.h"
 
 namespace stereovp::pu {
@@ -95,6 +98,9 @@ class PuFifoDriver {
   bool full_at(mem::AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& seen) const;
   // Run-ahead (see the header comment): simulate edges sim_edge_.. while their flags are settled.
   void run_ahead();
+  // The model core's settled run from edge c (at most max_edges): its accesses logged.
+  void run_settled(uint64_t c, uint64_t max_edges);
+  void end_frame_ahead(uint64_t done_edge, uint64_t stall_count);
   // One core edge c with in_'s flags set: feeds the head words, clocks, logs the FIFO accesses;
   // frame_ended when (in_frame) this edge wrote the frame's last word.
   struct EdgeResult {
@@ -112,6 +118,7 @@ class PuFifoDriver {
   mem::EdgeCalc edge_;  // cfg_.clk (fixed)
   mem::AsyncFifo *left_, *right_, *out_;
   std::unique_ptr<PuCore> core_;
+  PuModelCore* model_ = nullptr;  // core_ when it is the model core
   std::unique_ptr<Side> left_side_, right_side_, out_side_;
   std::function<mem::ps_t()> controller_final_;
   std::function<bool(uint64_t, uint64_t)> start_gate_;
@@ -119,14 +126,12 @@ class PuFifoDriver {
   std::function<FrameParams(uint64_t, uint64_t)> frame_params_;
   uint64_t frame_limit_ = 0;
   uint64_t next_edge_ = 0;  // published: edges < next_edge_ are visible to the FIFOs and the board
-  // Simulated ahead: edges [next_edge_, sim_edge_) are computed, not yet published; their busy
-  // flags (busy_ahead_[ahead_head_] is edge next_edge_'s) and, if the frame ended among them,
-  // its record. sim_running_ is the frame state at sim_edge_, running_ the published one.
+  // Simulated ahead: edges [next_edge_, sim_edge_) are computed, not yet published (all busy:
+  // they lie inside a frame) and, if the frame ended among them, its record. sim_running_ is the
+  // frame state at sim_edge_, running_ the published one.
   uint64_t sim_edge_ = 0;
   uint64_t publish_edge_ = 0;  // accesses at edges < publish_edge_ are visible (next_edge_, or + 1 inside an edge)
   bool sim_running_ = false;
-  std::vector<uint8_t> busy_ahead_;
-  size_t ahead_head_ = 0;
   bool done_ahead_ = false;
   uint64_t edges_ahead_ = 0;
   PuFrameRecord done_record_;
@@ -137,6 +142,8 @@ class PuFifoDriver {
   mem::ps_t final_memo_ = 0;
   uint64_t limit_memo_ = 0;
   PuInputs in_;
+  PuModelCore::SettledRun settled_;  // run_settled()'s, kept to avoid allocations
+  std::vector<uint32_t> l_heads_, r_heads_;
   bool running_ = false, start_high_ = false, in_advance_ = false;
   uint64_t started_ = 0, busy_cycles_ = 0, stall_total_ = 0;
   PuFrameRecord current_;

@@ -1,5 +1,6 @@
 #include "pu/pu_model_core.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -112,10 +113,7 @@ void PuModelCore::clock() { edge(); }
   }
   // The pixel the RTL packs now; the matcher must already have its (x + r, y + r).
   const bool border = xo_ < r_ || xo_ >= wmr_ || yo_ < r_ || yo_ >= hmr_;
-  if (!border) {
-    const uint64_t need = uint64_t(yo_ + r_) * uint64_t(width_) + uint64_t(xo_ + r_) + 1;
-    if (matcher_->pushed() < need) throw std::logic_error("PuModelCore: output pixel packed before its input arrived");
-  }
+  if (!border) check_inputs_arrived(xo_, yo_, matcher_->pushed());
   const uint32_t v = border ? 0 : matcher_->disparity(xo_, yo_);
   uint32_t word_cur;
   switch (xo_ & 3) {
@@ -139,6 +137,122 @@ void PuModelCore::clock() { edge(); }
     ++yo_;
   } else {
     ++xo_;
+  }
+}
+
+// The non-border pixels of row y up to x_last need pixel (x + r, y + r) in the matcher.
+void PuModelCore::check_inputs_arrived(int x_last, int y, uint64_t pushed) const {
+  const int x = std::min(x_last, wmr_ - 1);
+  if (y < r_ || y >= hmr_ || x < r_) return;  // only border pixels
+  const uint64_t need = uint64_t(y + r_) * uint64_t(width_) + uint64_t(x + r_) + 1;
+  if (pushed < need) throw std::logic_error("PuModelCore: output pixel packed before its input arrived");
+}
+
+// Pixels x0 .. x1 of output row y as the RTL packs them (pixel x in byte x mod 4; the matcher's
+// border pixels are 0 as the RTL's).
+uint32_t PuModelCore::packed_word(int y, int x0, int x1) const {
+  uint32_t w = 0;
+  for (int x = x1; x >= x0; --x) w = (w << 8) | matcher_->disparity(x, y);
+  return w;
+}
+
+// The edges of a settled run go by in stretches that end where something happens: an input
+// word's last pixel (rinc), an output word's last pixel (winc on the next edge), the end of the
+// pipeline lead, or the run's limit. Inside a stretch every edge takes one input pixel and packs
+// one output pixel (or counts the lead down), so a stretch is a few additions. The input pixels
+// go to the matcher in one call at the end, before the packed words are read from it: each was
+// final when the RTL packed it (checked against the pixels in by then), and later pixels do not
+// change it.
+void PuModelCore::run_settled(SettledRun& s) {
+  if (!busy() || s.max_reads == 0 || s.max_writes == 0)
+    throw std::logic_error("PuModelCore: settled run outside a frame or with nothing settled");
+  in_.rst = in_.start = in_.l_empty = in_.r_empty = in_.o_full = false;
+  s.edges = 0;
+  s.read_edges.clear();
+  s.write_edges.clear();
+  s.write_words.clear();
+  s.frame_ended = false;
+  run_left_.clear();
+  run_right_.clear();
+  run_packed_.clear();
+  const uint64_t pushed0 = matcher_->pushed();
+  const bool carried = pend_;  // a word packed before the run, written at its first edge
+  const uint32_t carried_word = wdata_;
+  auto word_end = [this](int x) { return std::min(x | 3, wm1_); };
+  uint64_t e = 0;
+  while (e < s.max_edges) {
+    bool stop = false;
+    if (pend_) {  // winc at edge e
+      pend_ = false;
+      s.write_edges.push_back(e);
+      if (!stepping_) {  // the frame's last word
+        done_ = true;
+        ++frames_;
+        ++e;
+        s.frame_ended = true;
+        break;
+      }
+      stop = s.write_edges.size() == s.max_writes;
+    }
+    // stepping_ (busy, and the last pixel not packed yet): edges e .. e + len - 1 all step.
+    uint64_t len = stop ? 1 : s.max_edges - e;
+    if (in_act_) len = std::min(len, uint64_t(word_end(xi_) - xi_ + 1));
+    len = std::min(len, out_act_ ? uint64_t(word_end(xo_) - xo_ + 1) : uint64_t(lead_ + 1));
+    const int n = int(len);
+    if (in_act_) {
+      const size_t word = s.read_edges.size();
+      const int sh = 8 * (xi_ & 3);
+      for (int i = 0; i < n; ++i) {
+        run_left_.push_back(uint8_t(s.l_words[word] >> (sh + 8 * i)));
+        run_right_.push_back(uint8_t(s.r_words[word] >> (sh + 8 * i)));
+      }
+      const int last = xi_ + n - 1;
+      if (last == word_end(xi_)) {  // rinc at the stretch's last edge
+        s.read_edges.push_back(e + len - 1);
+        stop = stop || s.read_edges.size() == s.max_reads;
+      }
+      if (last == wm1_ && yi_ == hm1_) in_act_ = false;
+      if (last == wm1_) {
+        xi_ = 0;
+        ++yi_;
+      } else {
+        xi_ = last + 1;
+      }
+    }
+    if (out_act_) {
+      const int last = xo_ + n - 1;
+      run_packed_.push_back({yo_, xo_ & ~3, last, pushed0 + run_left_.size()});
+      if (last == word_end(xo_)) pend_ = true;  // word_out: winc on the next edge
+      if (last == wm1_ && yo_ == hm1_) stepping_ = out_act_ = false;
+      if (last == wm1_) {
+        xo_ = 0;
+        ++yo_;
+      } else {
+        xo_ = last + 1;
+      }
+    } else {
+      if (int64_t(len) == lead_ + 1) out_act_ = true;
+      lead_ -= int64_t(len);
+    }
+    e += len;
+    if (stop) break;
+  }
+  s.edges = e;
+  // The matcher once, then the words: stretches of one output word merge (the last one holds
+  // all its pixels so far); every complete word was written in this run or is pending.
+  matcher_->push(run_left_.data(), run_right_.data(), run_left_.size());
+  if (carried) s.write_words.push_back(carried_word);
+  for (size_t i = 0; i < run_packed_.size(); ++i) {
+    const PackedWord& p = run_packed_[i];
+    check_inputs_arrived(p.x1, p.y, p.pushed);
+    const bool complete = p.x1 == word_end(p.x0);
+    const bool last = i + 1 == run_packed_.size();
+    if (!complete && !last) continue;  // the next stretch continues this word
+    const uint32_t w = packed_word(p.y, p.x0, p.x1);
+    if (last) acc_ = w & 0xFFFFFF;
+    if (!complete) continue;
+    wdata_ = w;
+    if (s.write_words.size() < s.write_edges.size()) s.write_words.push_back(w);  // else pending: the next edge's
   }
 }
 

@@ -7,7 +7,9 @@
 // consumed. So for any pattern of empty/full inputs, the pins -- and hence timing, stalls and
 // images -- are identical to the RTL's (tests/pu/test_pu_model_core.cpp checks that cycle by
 // cycle), at a fraction of the cost.
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "golden/pixel_stream_matcher.h"
 #include "pu/pu_rtl_direct.h"
@@ -27,7 +29,36 @@ class PuModelCore final : public PuCore {
   // Not busy and no start: clock() changes no register (the stall count needs stepping or pend).
   bool idle_edges_are_noops() const override { return true; }
 
+  // Run-ahead inside a frame (PuFifoDriver): edges at which both inputs are not empty and the
+  // output is not full, without rst or start, as the counters they come to -- rinc/winc per word,
+  // the matcher called once per run -- instead of edge by edge. Registers and outputs afterwards
+  // are those of step() on every edge with those inputs.
+  struct SettledRun {
+    // In: the words at the input FIFOs' heads (at least max_reads of each) and where to stop:
+    // after max_edges edges, after the edge of the max_reads-th read or the max_writes-th write
+    // (the flags are known to be settled up to there), or after the edge ending the frame.
+    const uint32_t* l_words = nullptr;
+    const uint32_t* r_words = nullptr;
+    uint64_t max_edges = 0, max_reads = 0, max_writes = 0;
+    // Out, edges counted from the run's first: edges run, the edges reading a word from both
+    // inputs (rinc), those writing one (winc) and the words written.
+    uint64_t edges = 0;
+    std::vector<uint64_t> read_edges, write_edges;
+    std::vector<uint32_t> write_words;
+    bool frame_ended = false;  // the last edge wrote the frame's last word (done, frame_count + 1)
+  };
+  // Throws std::logic_error outside a frame (not busy) or with max_reads or max_writes 0.
+  void run_settled(SettledRun& run);
+
  private:
+  // One output word packed during a settled run: pixels x0 .. x1 of row y, and how many input
+  // pixels the matcher had by then.
+  struct PackedWord {
+    int y, x0, x1;
+    uint64_t pushed;
+  };
+  void check_inputs_arrived(int x_last, int y, uint64_t pushed) const;
+  uint32_t packed_word(int y, int x0, int x1) const;
   bool busy() const { return stepping_ || pend_; }
   bool enable() const;
   void edge();
@@ -43,6 +74,9 @@ class PuModelCore final : public PuCore {
   int width_ = 0, height_ = 0;
   std::unique_ptr<golden::PixelStreamMatcher> matcher_;
   int matcher_width_ = -1, matcher_height_ = -1, matcher_threshold_ = -1;
+  // Scratch of run_settled(), kept to avoid allocations.
+  std::vector<uint8_t> run_left_, run_right_;
+  std::vector<PackedWord> run_packed_;
 };
 
 // make_pu_core() for either implementation: "rtl" (Verilated) or "model" (this class).

@@ -205,6 +205,51 @@ TEST(PixelStreamMatcher, EveryKernelAgreesWithNaiveForEachArchitecture) {
   EXPECT_STREQ(wide.kernel_name(), "scalar");
 }
 
+// The batch form (push of n pixels: the processing unit's run-ahead batch) against the literal
+// spec for every kernel, over the windows and ranges of the sweep above: random batch lengths
+// (single pixels, runs within a row, runs across rows and whole frames), every pixel final as
+// soon as its (x + r, y + r) is in, and a second frame after reset().
+TEST(PixelStreamMatcher, BatchesOfAnyLengthAgreeWithNaiveForEveryKernel) {
+  std::mt19937 rng(29);
+  for (const auto& kernel : golden::SadMatcher::available_kernels()) {
+    golden::SadMatcher::select_kernel(kernel);
+    for (int w : {1, 3, 5, 7, 9, 15, 17})
+      for (int D : {1, 16, 32, 64, 128}) {
+        const int T = int(rng() % 3) == 0 ? 0 : (int(rng() % 2) ? 10 : 255);
+        const int W = std::max(w, int(rng() % 90) + 5), H = std::max(w, int(rng() % 9) + 3);
+        const golden::MatchParams params{w, D, T};
+        golden::PixelStreamMatcher m(W, H, params);
+        const int r = (w - 1) / 2;
+        for (bool smooth : {false, true}) {
+          const GrayPair p = stereovp::testing::random_pair(rng, W, H, D, smooth);
+          const auto want = stereovp::testing::naive_match(p.left, p.right, W, H, w, D, T);
+          const std::string what = kernel + " w=" + std::to_string(w) + " D=" + std::to_string(D) + " T=" +
+                                   std::to_string(T) + " " + std::to_string(W) + "x" + std::to_string(H);
+          m.reset();
+          size_t i = 0;
+          while (i < p.left.size()) {
+            const size_t lengths[] = {1, 2, 3, size_t(rng() % 9) + 1, size_t(rng() % size_t(2 * W)) + 1,
+                                      p.left.size()};
+            const size_t n = std::min(p.left.size() - i, lengths[rng() % 6]);
+            m.push(&p.left[i], &p.right[i], n);
+            i += n;
+            ASSERT_EQ(m.pushed(), i) << what;
+            // The last pixel whose (x + r, y + r) is in is final.
+            const int x = int((i - 1) % size_t(W)), y = int((i - 1) / size_t(W));
+            if (x >= 2 * r && y >= 2 * r) {
+              ASSERT_EQ(m.disparity(x - r, y - r), want[size_t((y - r) * W + x - r)])
+                  << what << " at " << x - r << "," << y - r;
+            }
+          }
+          m.push(&p.left[0], &p.right[0], 5);  // past the frame: ignored
+          EXPECT_EQ(m.pushed(), p.left.size()) << what;
+          expect_same(want, m.output(), W, what + (smooth ? " smooth" : " noisy"));
+        }
+      }
+  }
+  golden::SadMatcher::select_kernel(golden::SadMatcher::available_kernels().back());
+}
+
 TEST(PixelStreamMatcher, MiddleburyArch5) {
   const GrayPair p = stereovp::testing::middlebury_pair("cones");
   const auto params = golden::params_for_arch(5);
