@@ -141,7 +141,7 @@ void PixelStreamMatcher::push(const uint8_t* left, const uint8_t* right, size_t 
     const int run = int(std::min(n, size_t(width_ - x_)));
     const size_t row = size_t(y_) * size_t(width_);
     std::copy(left, left + run, &left_[row + size_t(x_)]);
-    for (int i = 0; i < run; ++i) right_mirror_[row + size_t(width_ - 1 - x_ - i)] = right[i];
+    std::reverse_copy(right, right + run, &right_mirror_[row + size_t(width_ - x_ - run)]);
     if (!kernel_) std::copy(right, right + run, &right_[row + size_t(x_)]);
     if (y_ >= p_.window - 1) {
       if (kernel_) {

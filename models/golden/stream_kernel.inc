@@ -4,6 +4,7 @@
 // AVX2 and AVX-512BW code. Wrap-around in the unsigned accumulators is intended and exact.
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #if defined(__AVX2__) || defined(__SSE4_1__)
 #include <immintrin.h>
 #endif
@@ -81,101 +82,127 @@ inline uint16_t hmin(const typename Vec<uint16_t, N>::v& v) {
 
 inline u16v vmin(const u16v& a, const u16v& b) { return a < b ? a : b; }
 
-// The row loop with N vector steps per column known at compile time (0: stride / kLanes at run
-// time). The running window sums stay in locals across the columns of one call.
-template <int N>
-void run_t(const StreamRow& a, int c0, int c1) {
-  constexpr int kArr = N > 0 ? N : kMaxSteps;
-  const int steps = N > 0 ? N : a.stride / kLanes;
-  const int w = a.window, W = a.width, r = (w - 1) / 2, stride = a.stride, row = a.row;
-  const int16_t t = int16_t(a.threshold);
-  const bool first = row == w - 1;  // the first full window: column sums from scratch
-  u16v ws[kArr], wm[kArr];
-  for (int i = 0; i < steps; ++i) {
-    ws[i] = load<u16v>(a.win_sad + i * kLanes);
-    wm[i] = load<u16v>(a.win_sim + i * kLanes);
-  }
-  u16v iota;
-  for (int i = 0; i < kLanes; ++i) iota[i] = uint16_t(i);
-  const uint16_t low_base = uint16_t(w * w << 7);  // (w*w - SIM) << 7 | d, SIM = 0
+// The loops over the N vector steps of a column (N = stride / kLanes, a compile-time constant:
+// one instantiation per step count) are unrolled so that the running window sums stay in
+// registers.
+#define SVP_UNROLL _Pragma("GCC unroll 16")
+
+struct Row {
+  const StreamRow& a;
+  int w, W, r, stride, row;
+  int16_t t;
+  u16v d[kMaxSteps];         // the candidates of each vector step
+  u16v low_base[kMaxSteps];  // (w*w - SIM) << 7 | d with SIM = 0
+};
+
+// Columns c0 .. c1-1 of one segment of the row: First, the first full window (column sums from
+// scratch); Mode 0: column 0 (the window sums start), 1: columns 1 .. w-1 (they fill), 2: the
+// window slides (column c - w leaves).
+template <int N, bool First, int Mode>
+void columns(const Row& R, int c0, int c1, u16v* ws, u16v* wm) {
+  constexpr int steps = N;
+  const int w = R.w, W = R.W, stride = R.stride, row = R.row;
+  const StreamRow& a = R.a;
   for (int c = c0; c < c1; ++c) {
     uint16_t* cs = a.col_sad + c * stride;
     uint16_t* cm = a.col_sim + c * stride;
     // rn[d] == right(y, c - d), read forward from the mirrored row.
     const uint8_t* mirror_c = a.mirror + (W - 1 - c);
-    u16v ns[kArr], nm[kArr];
-    if (first) {
-      for (int i = 0; i < steps; ++i) ns[i] = nm[i] = u16v{};
-      for (int y = 0; y < w; ++y) {
-        const int16_t l = int16_t(a.left[y * W + c]);
-        for (int i = 0; i < steps; ++i) {
-          const i16v an = absdiff(l, mirror_c + y * W + i * kLanes);
-          ns[i] += u16v(an);
-          nm[i] -= u16v(an < t);  // a comparison gives -1 where true
+    const int16_t ln = int16_t(a.left[row * W + c]);
+    const int16_t lo = First ? 0 : int16_t(a.left[(row - w) * W + c]);
+    const uint8_t* rn = mirror_c + row * W;
+    const uint8_t* ro = mirror_c + (First ? 0 : (row - w) * W);
+    const uint16_t* os = cs - (Mode == 2 ? w * stride : 0);  // column c - w
+    const uint16_t* om = cm - (Mode == 2 ? w * stride : 0);
+    // Each vector step: the column's new sums, then the window sums along the row, columns
+    // c - w + 1 .. c (every lane, garbage ones too, so that the valid lanes stay exact in
+    // modular arithmetic).
+    SVP_UNROLL for (int i = 0; i < steps; ++i) {
+      u16v s, m;
+      if constexpr (First) {
+        s = m = u16v{};
+        for (int y = 0; y < w; ++y) {
+          const i16v an = absdiff(int16_t(a.left[y * W + c]), mirror_c + y * W + i * kLanes);
+          s += u16v(an);
+          m -= u16v(an < R.t);  // a comparison gives -1 where true
         }
-      }
-    } else {
-      const int16_t ln = int16_t(a.left[row * W + c]), lo = int16_t(a.left[(row - w) * W + c]);
-      const uint8_t* rn = mirror_c + row * W;
-      const uint8_t* ro = mirror_c + (row - w) * W;
-      for (int i = 0; i < steps; ++i) {
+      } else {
         const i16v an = absdiff(ln, rn + i * kLanes), ao = absdiff(lo, ro + i * kLanes);
-        ns[i] = load<u16v>(cs + i * kLanes) + u16v(an) - u16v(ao);
-        nm[i] = load<u16v>(cm + i * kLanes) - u16v(an < t) + u16v(ao < t);
+        s = load<u16v>(cs + i * kLanes) + u16v(an) - u16v(ao);
+        m = load<u16v>(cm + i * kLanes) - u16v(an < R.t) + u16v(ao < R.t);
       }
-    }
-    for (int i = 0; i < steps; ++i) {
-      store(cs + i * kLanes, ns[i]);
-      store(cm + i * kLanes, nm[i]);
-    }
-    // The window sums along the row: columns c - w + 1 .. c (every lane, garbage ones too, so
-    // that the valid lanes stay exact in modular arithmetic).
-    if (c == 0) {
-      for (int i = 0; i < steps; ++i) ws[i] = ns[i], wm[i] = nm[i];
-    } else if (c < w) {
-      for (int i = 0; i < steps; ++i) ws[i] += ns[i], wm[i] += nm[i];
-    } else {
-      const uint16_t* os = cs - w * stride;
-      const uint16_t* om = cm - w * stride;
-      for (int i = 0; i < steps; ++i) {
-        ws[i] += ns[i] - load<u16v>(os + i * kLanes);
-        wm[i] += nm[i] - load<u16v>(om + i * kLanes);
+      store(cs + i * kLanes, s);
+      store(cm + i * kLanes, m);
+      if constexpr (Mode == 0) {
+        ws[i] = s, wm[i] = m;
+      } else if constexpr (Mode == 1) {
+        ws[i] += s, wm[i] += m;
+      } else {
+        ws[i] += s - load<u16v>(os + i * kLanes);
+        wm[i] += m - load<u16v>(om + i * kLanes);
       }
     }
     if (c < w - 1) continue;
     // The minimum key (SAD, w*w - SIM, d) in two 16-bit passes: the smallest SAD, then among
     // the candidates with that SAD the smallest (w*w - SIM) << 7 | d -- the same order.
     const int n = c - w + 2 < a.range ? c - w + 2 : a.range;  // candidates 0 .. n-1
-    u16v sads[kArr];
+    u16v sads[N];
     u16v sad_min = ~u16v{};
-    for (int i = 0; i < steps; ++i) {
+    SVP_UNROLL for (int i = 0; i < steps; ++i) {
       sads[i] = ws[i];
       // Not a candidate: SAD 0xFFFF, above any real one (<= 225 * 255).
-      if (n < stride) sads[i] |= u16v((iota + uint16_t(i * kLanes)) >= uint16_t(n));
+      if (n < stride) sads[i] |= u16v(R.d[i] >= uint16_t(n));
       sad_min = vmin(sads[i], sad_min);
     }
     const uint16_t best_sad = hmin<kLanes>(sad_min);
     u16v low_min = ~u16v{};
-    for (int i = 0; i < steps; ++i) {
-      const u16v low = ((iota + uint16_t(i * kLanes)) | low_base) - (wm[i] << 7);  // <= 225 << 7 | 127
-      low_min = vmin(low | ~u16v(sads[i] == best_sad), low_min);
+    SVP_UNROLL for (int i = 0; i < steps; ++i) {
+      const u16v low = R.low_base[i] - (wm[i] << 7);  // <= 225 << 7 | 127
+      low_min = vmin(sads[i] == best_sad ? low : ~u16v{}, low_min);
     }
-    a.out[c - r] = uint8_t(hmin<kLanes>(low_min) & 0x7F);
+    a.out[c - R.r] = uint8_t(hmin<kLanes>(low_min) & 0x7F);
   }
-  for (int i = 0; i < steps; ++i) {
+}
+
+template <int N, bool First>
+void row_t(const Row& R, int c0, int c1, u16v* ws, u16v* wm) {
+  const int w = R.w;
+  if (c0 < 1 && c1 > 0) columns<N, First, 0>(R, 0, 1, ws, wm);
+  if (c0 < w && c1 > 1) columns<N, First, 1>(R, c0 > 1 ? c0 : 1, c1 < w ? c1 : w, ws, wm);
+  if (c1 > w) columns<N, First, 2>(R, c0 > w ? c0 : w, c1, ws, wm);
+}
+
+// The window sums live in locals for the columns of one call, in memory between calls.
+template <int N>
+void run_t(const StreamRow& a, int c0, int c1) {
+  Row R{a, a.window, a.width, (a.window - 1) / 2, a.stride, a.row, int16_t(a.threshold), {}, {}};
+  for (int i = 0; i < N; ++i)
+    for (int k = 0; k < kLanes; ++k) {
+      R.d[i][k] = uint16_t(i * kLanes + k);
+      R.low_base[i][k] = uint16_t(a.window * a.window << 7 | (i * kLanes + k));
+    }
+  constexpr int steps = N;
+  u16v ws[N], wm[N];
+  SVP_UNROLL for (int i = 0; i < steps; ++i) {
+    ws[i] = load<u16v>(a.win_sad + i * kLanes);
+    wm[i] = load<u16v>(a.win_sim + i * kLanes);
+  }
+  if (a.row == a.window - 1) row_t<N, true>(R, c0, c1, ws, wm);
+  else row_t<N, false>(R, c0, c1, ws, wm);
+  SVP_UNROLL for (int i = 0; i < steps; ++i) {
     store(a.win_sad + i * kLanes, ws[i]);
     store(a.win_sim + i * kLanes, wm[i]);
   }
 }
 
-void run(const StreamRow& a, int c0, int c1) {
-  switch (a.stride / kLanes) {
-    case 1: return run_t<1>(a, c0, c1);
-    case 2: return run_t<2>(a, c0, c1);
-    case 4: return run_t<4>(a, c0, c1);
-    default: return run_t<0>(a, c0, c1);
-  }
+template <int... Steps>
+void run_steps(std::integer_sequence<int, Steps...>, const StreamRow& a, int c0, int c1) {
+  using Fn = void (*)(const StreamRow&, int, int);
+  static constexpr Fn kBySteps[] = {&run_t<Steps + 1>...};
+  kBySteps[a.stride / kLanes - 1](a, c0, c1);
 }
+
+void run(const StreamRow& a, int c0, int c1) { run_steps(std::make_integer_sequence<int, kMaxSteps>{}, a, c0, c1); }
 
 }  // namespace
 

@@ -172,8 +172,11 @@ void PuModelCore::run_settled(SettledRun& s) {
   s.write_edges.clear();
   s.write_words.clear();
   s.frame_ended = false;
-  run_left_.clear();
-  run_right_.clear();
+  // Every pixel taken belongs to a word read in the run (at its last pixel), or to the word
+  // at the head when the run stops.
+  const size_t max_pixels = 4 * size_t(std::min<uint64_t>(s.max_reads, s.max_edges) + 1);
+  if (run_left_.size() < max_pixels) run_left_.resize(max_pixels), run_right_.resize(max_pixels);
+  size_t pixels = 0;
   run_packed_.clear();
   const uint64_t pushed0 = matcher_->pushed();
   const bool carried = pend_;  // a word packed before the run, written at its first edge
@@ -203,8 +206,8 @@ void PuModelCore::run_settled(SettledRun& s) {
       const size_t word = s.read_edges.size();
       const int sh = 8 * (xi_ & 3);
       for (int i = 0; i < n; ++i) {
-        run_left_.push_back(uint8_t(s.l_words[word] >> (sh + 8 * i)));
-        run_right_.push_back(uint8_t(s.r_words[word] >> (sh + 8 * i)));
+        run_left_[pixels] = uint8_t(s.l_words[word] >> (sh + 8 * i));
+        run_right_[pixels++] = uint8_t(s.r_words[word] >> (sh + 8 * i));
       }
       const int last = xi_ + n - 1;
       if (last == word_end(xi_)) {  // rinc at the stretch's last edge
@@ -221,7 +224,7 @@ void PuModelCore::run_settled(SettledRun& s) {
     }
     if (out_act_) {
       const int last = xo_ + n - 1;
-      run_packed_.push_back({yo_, xo_ & ~3, last, pushed0 + run_left_.size()});
+      run_packed_.push_back({yo_, xo_ & ~3, last, pushed0 + pixels});
       if (last == word_end(xo_)) pend_ = true;  // word_out: winc on the next edge
       if (last == wm1_ && yo_ == hm1_) stepping_ = out_act_ = false;
       if (last == wm1_) {
@@ -240,7 +243,7 @@ void PuModelCore::run_settled(SettledRun& s) {
   s.edges = e;
   // The matcher once, then the words: stretches of one output word merge (the last one holds
   // all its pixels so far); every complete word was written in this run or is pending.
-  matcher_->push(run_left_.data(), run_right_.data(), run_left_.size());
+  matcher_->push(run_left_.data(), run_right_.data(), pixels);
   if (carried) s.write_words.push_back(carried_word);
   for (size_t i = 0; i < run_packed_.size(); ++i) {
     const PackedWord& p = run_packed_[i];

@@ -119,6 +119,114 @@ INSTANTIATE_TEST_SUITE_P(AllArchs, ModelCore, ::testing::ValuesIn(cases()),
                                   std::to_string(int(i.param.p_stall * 100));
                          });
 
+// Settled runs (PuModelCore::run_settled, the driver's run-ahead: counters instead of edges)
+// against the Verilated RTL clocked edge by edge with the same settled flags: the same edges
+// reading and writing, the same words, and afterwards the same pins. Between the runs, edges with
+// random stalls step both cores as above, so the runs start at every phase of the control:
+// inside the pipeline lead, mid-word, at row ends, with a word pending, at the frame's end.
+TEST(ModelCore, SettledRunsEqualRtlEdgeByEdge) {
+  for (int arch = 1; arch <= 5; ++arch) {
+    std::mt19937 rng(uint32_t(100 + arch));
+    const int W = arch == 2 ? 37 : 29 + 4 * arch, H = 9;  // widths with and without a partial last word
+    auto rtl = pu::make_pu_core(arch, "rtl");
+    pu::PuModelCore model(arch);
+    pu::PuInputs in;
+    in.rst = true;
+    for (int i = 0; i < 2; ++i) {
+      rtl->set_inputs(in);
+      model.set_inputs(in);
+      rtl->clock();
+      model.clock();
+    }
+    in.rst = false;
+    std::bernoulli_distribution stall(0.3);
+    uint64_t settled_edges = 0, runs = 0, edge = 0;
+    for (int f = 0; f < 3; ++f) {
+      const auto p = stereovp::testing::random_pair(rng, W, H, 40, f == 1);
+      const cv::Mat l(H, W, CV_8UC1, const_cast<uint8_t*>(p.left.data()));
+      const cv::Mat r(H, W, CV_8UC1, const_cast<uint8_t*>(p.right.data()));
+      auto lw = pu::pack_words(l), rw = pu::pack_words(r);
+      const size_t frame_words = lw.size();
+      for (int i = 0; i < 64; ++i) lw.push_back(uint32_t(rng())), rw.push_back(uint32_t(rng()));  // the next frame's
+      size_t li = 0;
+      in.start = true;
+      in.width = uint16_t(W);
+      in.height = uint16_t(H);
+      in.threshold = 10;
+      bool started = false, done = false;
+      for (int guard = 0; guard < 100000 && !done; ++guard) {
+        const std::string at = "arch " + std::to_string(arch) + " frame " + std::to_string(f) + " edge " +
+                               std::to_string(edge);
+        if (started && rng() % 3 == 0) {
+          pu::PuModelCore::SettledRun run;
+          run.l_words = &lw[li];
+          run.r_words = &rw[li];
+          run.max_reads = std::min<uint64_t>(lw.size() - li, rng() % 12 + 1);
+          run.max_writes = rng() % 12 + 1;
+          run.max_edges = rng() % 4 ? rng() % 40 + 1 : 5000;
+          model.run_settled(run);
+          ASSERT_GT(run.edges, 0u) << at;
+          in.l_empty = in.r_empty = in.o_full = false;
+          std::vector<uint64_t> reads, writes;
+          std::vector<uint32_t> words;
+          bool reason = false;  // the run stopped at a budget or the frame's end, not at max_edges
+          for (uint64_t e = 0; e < run.edges; ++e) {
+            in.l_rdata = lw[li];
+            in.r_rdata = rw[li];
+            rtl->set_inputs(in);
+            const auto a = rtl->outputs();
+            ASSERT_EQ(a.l_rinc, a.r_rinc) << at;
+            if (a.l_rinc) reads.push_back(e), ++li;
+            if (a.o_winc) writes.push_back(e), words.push_back(a.o_wdata);
+            rtl->clock();
+            const bool ended = rtl->outputs().frame_count != a.frame_count;
+            if (reads.size() == run.max_reads || writes.size() == run.max_writes || ended) {
+              ASSERT_EQ(e + 1, run.edges) << at << ": the run went past the edge where a flag needs looking up";
+              reason = true;
+            }
+            if (ended) done = true;
+          }
+          ASSERT_TRUE(reason || run.edges == run.max_edges) << at << ": the run stopped early";
+          EXPECT_EQ(run.frame_ended, done) << at;
+          EXPECT_EQ(run.read_edges, reads) << at;
+          EXPECT_EQ(run.write_edges, writes) << at;
+          EXPECT_EQ(run.write_words, words) << at;
+          model.set_inputs(in);
+          rtl->set_inputs(in);
+          expect_equal_pins(rtl->outputs(), model.outputs(), edge);
+          if (::testing::Test::HasFailure()) return;
+          edge += run.edges;
+          settled_edges += run.edges;
+          ++runs;
+          continue;
+        }
+        in.l_empty = li >= frame_words || stall(rng);
+        in.r_empty = in.l_empty || stall(rng);
+        in.l_rdata = lw[li];
+        in.r_rdata = rw[li];
+        in.o_full = stall(rng);
+        rtl->set_inputs(in);
+        model.set_inputs(in);
+        const auto a = rtl->outputs();
+        expect_equal_pins(a, model.outputs(), edge);
+        if (::testing::Test::HasFatalFailure()) return;
+        if (a.l_rinc) ++li;
+        rtl->clock();
+        model.clock();
+        ++edge;
+        if (in.start) {
+          in.start = false;
+          started = true;
+        }
+        if (rtl->outputs().frame_count != a.frame_count) done = true;
+      }
+      ASSERT_TRUE(done) << "arch " << arch << " frame " << f << " did not finish";
+    }
+    EXPECT_GT(runs, 20u) << "arch " << arch;
+    EXPECT_GT(settled_edges, uint64_t(W * H)) << "arch " << arch << ": the runs covered too little";
+  }
+}
+
 TEST(ModelCore, RejectsBadArchAndCore) {
   EXPECT_THROW(pu::PuModelCore(0), std::invalid_argument);
   EXPECT_THROW(pu::make_pu_core(1, "fast"), std::invalid_argument);
