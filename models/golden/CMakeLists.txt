@@ -25,6 +25,6 @@ target_compile_options(stereovp_golden PRIVATE ${STEREOVP_WARNINGS})
 set_source_files_properties(sad_kernel_generic.cpp sad_kernel_avx2.cpp sad_kernel_avx512.cpp
   stream_kernel_generic.cpp stream_kernel_avx2.cpp stream_kernel_avx512.cpp
   PROPERTIES COMPILE_OPTIONS "-O3")
-set_property(SOURCE sad_kernel_avx2.cpp stream_kernel_avx2.cpp APPEND PROPERTY COMPILE_OPTIONS -mavx2 -g)
+set_property(SOURCE sad_kernel_avx2.cpp stream_kernel_avx2.cpp APPEND PROPERTY COMPILE_OPTIONS -mavx2)
 set_property(SOURCE sad_kernel_avx512.cpp stream_kernel_avx512.cpp APPEND PROPERTY COMPILE_OPTIONS
   -mavx512f -mavx512bw -mavx512vl -mprefer-vector-width=512)
