@@ -83,14 +83,18 @@ void write_image(const std::string& path, const cv::Mat& image) {
   write_image_unchecked(path, image);
 }
 
-void write_image_unchecked(const std::string& path, const cv::Mat& image) {
+namespace {
+
+// Writes the file under a temporary name (keeping the extension, so that OpenCV picks the
+// encoder; the dot-prefixed name marks it as partial) and renames it: no partial file is left.
+template <typename Write>
+void write_via_temporary(const std::string& path, Write write) {
   const fs::path p(path);
-  // Keep the extension so OpenCV picks the encoder; the dot-prefixed name marks it as partial.
   const fs::path tmp = (p.has_parent_path() ? p.parent_path() : fs::path(".")) /
                        ("." + p.stem().string() + ".partial" + p.extension().string());
   bool ok = false;
   try {
-    ok = cv::imwrite(tmp.string(), image);
+    ok = write(tmp);
   } catch (const cv::Exception& e) {
     std::error_code ec;
     fs::remove(tmp, ec);
@@ -106,6 +110,33 @@ void write_image_unchecked(const std::string& path, const cv::Mat& image) {
     fs::remove(tmp, ec);
     throw InputError("cannot write '" + path + "': " + ec.message());
   }
+}
+
+}  // namespace
+
+void write_image_unchecked(const std::string& path, const cv::Mat& image) {
+  write_via_temporary(path, [&](const fs::path& tmp) { return cv::imwrite(tmp.string(), image); });
+}
+
+std::vector<uint8_t> encode_image(const std::string& path, const cv::Mat& image) {
+  std::vector<uint8_t> bytes;
+  bool ok = false;
+  try {
+    ok = cv::imencode(fs::path(path).extension().string(), image, bytes);
+  } catch (const cv::Exception& e) {
+    throw InputError("cannot write '" + path + "': " + e.err);
+  }
+  if (!ok) throw InputError("cannot write '" + path + "' (unsupported extension or unwritable)");
+  return bytes;
+}
+
+void write_encoded_unchecked(const std::string& path, const std::vector<uint8_t>& bytes) {
+  write_via_temporary(path, [&](const fs::path& tmp) {
+    std::ofstream f(tmp, std::ios::binary);
+    f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    f.close();
+    return bool(f);
+  });
 }
 
 }  // namespace stereovp::golden

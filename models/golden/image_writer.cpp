@@ -1,11 +1,22 @@
 #include "image_writer.h"
 
+#include <cstring>
+#include <filesystem>
+
 #include "image_io.h"
 
 namespace stereovp::golden {
 
 namespace {
 ImageWriter* g_installed = nullptr;
+
+bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size != b.size || a.type() != b.type()) return false;
+  const size_t row = a.cols * a.elemSize();
+  for (int y = 0; y < a.rows; ++y)
+    if (std::memcmp(a.ptr(y), b.ptr(y), row) != 0) return false;
+  return true;
+}
 }  // namespace
 
 ImageWriter::ImageWriter(std::size_t capacity) : capacity_(capacity < 1 ? 1 : capacity) {
@@ -56,20 +67,43 @@ void ImageWriter::run() {
     lock.unlock();
     changed_.notify_all();  // room in the queue
     std::exception_ptr e;
+    bool encoded = false;
     try {
-      write_image_unchecked(item.first, item.second);
+      const std::string ext = std::filesystem::path(item.first).extension().string();
+      if (item.second.empty()) {
+        // Refused by the encoder: through write_image's own path, for its exact message.
+        write_image_unchecked(item.first, item.second);
+      } else if (ext != last_ext_ || !same_pixels(item.second, last_image_)) {
+        last_image_.release();  // until the new bytes are there
+        last_bytes_ = encode_image(item.first, item.second);
+        last_ext_ = ext;
+        last_image_ = item.second;
+        encoded = true;
+      }
+      if (!item.second.empty()) write_encoded_unchecked(item.first, last_bytes_);
     } catch (...) {
       e = std::current_exception();
     }
     item.second.release();
     lock.lock();
     busy_ = false;
+    if (!e) ++written_, encoded_ += encoded;
     if (e && !error_) {
       error_ = e;
       queue_.clear();  // nothing is written after a failed image, as when the writes stop at the error
     }
     changed_.notify_all();
   }
+}
+
+std::size_t ImageWriter::written() {
+  std::lock_guard<std::mutex> lock(m_);
+  return written_;
+}
+
+std::size_t ImageWriter::encoded() {
+  std::lock_guard<std::mutex> lock(m_);
+  return encoded_;
 }
 
 ScopedImageWriter::ScopedImageWriter(ImageWriter& w) : previous_(g_installed) { g_installed = &w; }

@@ -3,6 +3,9 @@
 // submitted to it, in submission order, each exactly as write_image() would (same encoder, same
 // bytes, temporary name + rename).
 //
+//   - an image equal to the one encoded last (same extension, size, type and pixels: a VGA
+//     screenshot of a frame buffer that did not change, the disparity map of a still scene) is
+//     written with the bytes kept from that encoding instead of being encoded again;
 //   - submit() takes the image by value: pass a clone, or a Mat moved in that the caller never
 //     touches again; the worker reads only its own queue and the Mats it owns;
 //   - the queue is bounded (capacity images): submit() blocks while it is full, so memory stays
@@ -16,12 +19,14 @@
 //     and joins, but cannot report an error: call flush() before relying on the files.
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <exception>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -37,6 +42,9 @@ class ImageWriter {
   void submit(const std::string& path, cv::Mat image);
   void flush();
   std::size_t capacity() const { return capacity_; }
+  // Images written so far, and how many of them had to be encoded (the others repeated the last).
+  std::size_t written();
+  std::size_t encoded();
 
  private:
   void run();
@@ -49,6 +57,11 @@ class ImageWriter {
   bool busy_ = false;  // the worker holds an image taken off the queue
   bool stop_ = false;
   std::exception_ptr error_;
+  std::size_t written_ = 0, encoded_ = 0;
+  // The worker's last encoding: its extension, image and bytes.
+  std::string last_ext_;
+  cv::Mat last_image_;
+  std::vector<uint8_t> last_bytes_;
   std::thread worker_;
 };
 

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <unistd.h>
@@ -69,6 +70,42 @@ TEST(ImageWriter, WritesEveryImageWithWriteImagesBytes) {
     for (size_t i = 0; i < imgs.size(); ++i) w.submit((dir / name(int(i))).string(), imgs[i].clone());
     w.flush();
     expect_same_as_write_image(dir, imgs);
+  }
+  fs::remove_all(dir);
+}
+
+// A repeat of the image encoded last (a VGA screenshot of an unchanged frame buffer) is written
+// from the bytes of that encoding: still write_image's bytes, one encoding. A change of pixels,
+// of type or size with the same bytes, or of format is encoded anew.
+TEST(ImageWriter, RepeatedImagesAreEncodedOnceWithTheSameBytes) {
+  const fs::path dir = temp_dir("repeat");
+  const auto base = images(2);
+  const cv::Mat a = base[1];
+  cv::Mat b = a.clone();
+  b.at<cv::Vec3b>(3, 5)[1] ^= 1;  // one byte differs
+  const cv::Mat a_gray = a.reshape(1);  // the same bytes as a, one channel: another image
+  // (image, extension, encoded anew?)
+  const std::vector<std::tuple<cv::Mat, std::string, bool>> seq{
+      {a, ".png", true},       {a.clone(), ".png", false}, {a, ".png", false}, {b, ".png", true},
+      {b.clone(), ".png", false}, {a, ".png", true},       {a_gray, ".png", true}, {a_gray, ".bmp", true},
+      {a_gray.clone(), ".bmp", false}, {a_gray, ".png", true}};
+  golden::ImageWriter w;
+  size_t want_encoded = 0;
+  for (size_t i = 0; i < seq.size(); ++i) {
+    const auto& [img, ext, anew] = seq[i];
+    w.submit((dir / ("img_" + std::to_string(i) + ext)).string(), img.clone());
+    want_encoded += anew;
+  }
+  w.flush();
+  EXPECT_EQ(w.written(), seq.size());
+  EXPECT_EQ(w.encoded(), want_encoded);
+  const fs::path ref = dir / "ref";
+  fs::create_directories(ref);
+  for (size_t i = 0; i < seq.size(); ++i) {
+    const auto& [img, ext, anew] = seq[i];
+    const std::string n = "img_" + std::to_string(i) + ext;
+    golden::write_image((ref / n).string(), img);
+    EXPECT_EQ(bytes(dir / n), bytes(ref / n)) << n;
   }
   fs::remove_all(dir);
 }
