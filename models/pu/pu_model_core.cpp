@@ -181,7 +181,6 @@ void PuModelCore::run_settled(SettledRun& s) {
   const uint64_t pushed0 = matcher_->pushed();
   const bool carried = pend_;  // a word packed before the run, written at its first edge
   const uint32_t carried_word = wdata_;
-  auto word_end = [this](int x) { return std::min(x | 3, wm1_); };
   uint64_t e = 0;
   while (e < s.max_edges) {
     bool stop = false;
@@ -241,10 +240,15 @@ void PuModelCore::run_settled(SettledRun& s) {
     if (stop) break;
   }
   s.edges = e;
-  // The matcher once, then the words: stretches of one output word merge (the last one holds
-  // all its pixels so far); every complete word was written in this run or is pending.
-  matcher_->push(run_left_.data(), run_right_.data(), pixels);
+  matcher_->push(run_left_.data(), run_right_.data(), pixels);  // the matcher once per run
   if (carried) s.write_words.push_back(carried_word);
+  fill_packed_words(s);
+}
+
+// The words packed during a settled run, from the matcher: stretches of one output word merge
+// (the last one holds all its pixels so far); every complete word was written in the run or is
+// pending for the next edge.
+void PuModelCore::fill_packed_words(SettledRun& s) {
   for (size_t i = 0; i < run_packed_.size(); ++i) {
     const PackedWord& p = run_packed_[i];
     check_inputs_arrived(p.x1, p.y, p.pushed);

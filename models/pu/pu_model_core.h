@@ -7,6 +7,7 @@
 // consumed. So for any pattern of empty/full inputs, the pins -- and hence timing, stalls and
 // images -- are identical to the RTL's (tests/pu/test_pu_model_core.cpp checks that cycle by
 // cycle), at a fraction of the cost.
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -58,6 +59,8 @@ class PuModelCore final : public PuCore {
     uint64_t pushed;
   };
   void check_inputs_arrived(int x_last, int y, uint64_t pushed) const;
+  void fill_packed_words(SettledRun& s);
+  int word_end(int x) const { return std::min(x | 3, wm1_); }  // the last pixel of x's word
   uint32_t packed_word(int y, int x0, int x1) const;
   bool busy() const { return stepping_ || pend_; }
   bool enable() const;

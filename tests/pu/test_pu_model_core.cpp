@@ -119,6 +119,40 @@ INSTANTIATE_TEST_SUITE_P(AllArchs, ModelCore, ::testing::ValuesIn(cases()),
                                   std::to_string(int(i.param.p_stall * 100));
                          });
 
+// Clocks the RTL through the edges of a settled run of the model core with the same settled
+// inputs and compares what they did; returns whether the frame ended. li: words read so far.
+bool settled_run_equals_rtl(const pu::PuModelCore::SettledRun& run, pu::PuCore& rtl, pu::PuInputs& in,
+                            const std::vector<uint32_t>& lw, const std::vector<uint32_t>& rw, size_t& li,
+                            const std::string& at) {
+  EXPECT_GT(run.edges, 0u) << at;
+  in.l_empty = in.r_empty = in.o_full = false;
+  std::vector<uint64_t> reads, writes;
+  std::vector<uint32_t> words;
+  bool reason = false, ended = false;  // reason: stopped at a budget or the frame's end, not at max_edges
+  for (uint64_t e = 0; e < run.edges; ++e) {
+    in.l_rdata = lw[li];
+    in.r_rdata = rw[li];
+    rtl.set_inputs(in);
+    const auto a = rtl.outputs();
+    EXPECT_EQ(a.l_rinc, a.r_rinc) << at;
+    if (a.l_rinc) reads.push_back(e), ++li;
+    if (a.o_winc) writes.push_back(e), words.push_back(a.o_wdata);
+    rtl.clock();
+    ended = rtl.outputs().frame_count != a.frame_count;
+    if (reads.size() == run.max_reads || writes.size() == run.max_writes || ended) {
+      EXPECT_EQ(e + 1, run.edges) << at << ": the run went past the edge where a flag needs looking up";
+      reason = true;
+      break;
+    }
+  }
+  EXPECT_TRUE(reason || run.edges == run.max_edges) << at << ": the run stopped early";
+  EXPECT_EQ(run.frame_ended, ended) << at;
+  EXPECT_EQ(run.read_edges, reads) << at;
+  EXPECT_EQ(run.write_edges, writes) << at;
+  EXPECT_EQ(run.write_words, words) << at;
+  return ended;
+}
+
 // Settled runs (PuModelCore::run_settled, the driver's run-ahead: counters instead of edges)
 // against the Verilated RTL clocked edge by edge with the same settled flags: the same edges
 // reading and writing, the same words, and afterwards the same pins. Between the runs, edges with
@@ -165,32 +199,7 @@ TEST(ModelCore, SettledRunsEqualRtlEdgeByEdge) {
           run.max_writes = rng() % 12 + 1;
           run.max_edges = rng() % 4 ? rng() % 40 + 1 : 5000;
           model.run_settled(run);
-          ASSERT_GT(run.edges, 0u) << at;
-          in.l_empty = in.r_empty = in.o_full = false;
-          std::vector<uint64_t> reads, writes;
-          std::vector<uint32_t> words;
-          bool reason = false;  // the run stopped at a budget or the frame's end, not at max_edges
-          for (uint64_t e = 0; e < run.edges; ++e) {
-            in.l_rdata = lw[li];
-            in.r_rdata = rw[li];
-            rtl->set_inputs(in);
-            const auto a = rtl->outputs();
-            ASSERT_EQ(a.l_rinc, a.r_rinc) << at;
-            if (a.l_rinc) reads.push_back(e), ++li;
-            if (a.o_winc) writes.push_back(e), words.push_back(a.o_wdata);
-            rtl->clock();
-            const bool ended = rtl->outputs().frame_count != a.frame_count;
-            if (reads.size() == run.max_reads || writes.size() == run.max_writes || ended) {
-              ASSERT_EQ(e + 1, run.edges) << at << ": the run went past the edge where a flag needs looking up";
-              reason = true;
-            }
-            if (ended) done = true;
-          }
-          ASSERT_TRUE(reason || run.edges == run.max_edges) << at << ": the run stopped early";
-          EXPECT_EQ(run.frame_ended, done) << at;
-          EXPECT_EQ(run.read_edges, reads) << at;
-          EXPECT_EQ(run.write_edges, writes) << at;
-          EXPECT_EQ(run.write_words, words) << at;
+          done = settled_run_equals_rtl(run, *rtl, in, lw, rw, li, at);
           model.set_inputs(in);
           rtl->set_inputs(in);
           expect_equal_pins(rtl->outputs(), model.outputs(), edge);
