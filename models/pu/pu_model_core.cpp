@@ -1,6 +1,7 @@
 #include "pu/pu_model_core.h"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +11,8 @@ namespace stereovp::pu {
 
 namespace {
 constexpr int kPipe = 4;  // stereo_pu.v PIPE: linebuf column, window, key, disparity registers
+// Words and pixel bytes are copied as they lie in memory: pixel x in byte x mod 4.
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "PuModelCore::run_settled assumes a little-endian host");
 }
 
 PuModelCore::PuModelCore(int arch) : arch_(arch) {
@@ -152,115 +155,118 @@ void PuModelCore::check_inputs_arrived(int x_last, int y, uint64_t pushed) const
 // border pixels are 0 as the RTL's).
 uint32_t PuModelCore::packed_word(int y, int x0, int x1) const {
   uint32_t w = 0;
-  for (int x = x1; x >= x0; --x) w = (w << 8) | matcher_->disparity(x, y);
+  std::memcpy(&w, &matcher_->output()[size_t(y) * size_t(width_) + size_t(x0)], size_t(x1 - x0 + 1));
   return w;
 }
 
-// The edges of a settled run go by in stretches that end where something happens: an input
-// word's last pixel (rinc), an output word's last pixel (winc on the next edge), the end of the
-// pipeline lead, or the run's limit. Inside a stretch every edge takes one input pixel and packs
-// one output pixel (or counts the lead down), so a stretch is a few additions. The input pixels
-// go to the matcher in one call at the end, before the packed words are read from it: each was
-// final when the RTL packed it (checked against the pixels in by then), and later pixels do not
-// change it.
+// Offset, in pixels from (x, y), of the last pixel of the n-th word (n >= 1) from there on, or
+// kNone if that word lies beyond the `left` pixels remaining in the frame.
+uint64_t PuModelCore::nth_word_end(int x, uint64_t n, uint64_t left) const {
+  uint64_t offset = 0;
+  for (;;) {
+    const int end = word_end(x);
+    const uint64_t at = offset + uint64_t(end - x);
+    if (at >= left) return kNone;
+    if (--n == 0) return at;
+    offset = at + 1;
+    x = end == wm1_ ? 0 : end + 1;
+  }
+}
+
+// A settled run in counters. Every edge takes one input pixel while any are left (rinc at each
+// word's last pixel) and counts the pipeline lead down or packs one output pixel (winc on the
+// edge after each word's last pixel); so the run's length is the first of: its limit, the edge
+// after the max_reads-th read or the max_writes-th write, the edge after the frame's last write.
+// Then the input words are taken in one pass, the matcher is called once, and the output words
+// are read from it in a second pass: each was final when the RTL packed it (checked against the
+// pixels in by then), and later pixels do not change it.
 void PuModelCore::run_settled(SettledRun& s) {
   if (!busy() || s.max_reads == 0 || s.max_writes == 0)
     throw std::logic_error("PuModelCore: settled run outside a frame or with nothing settled");
   in_.rst = in_.start = in_.l_empty = in_.r_empty = in_.o_full = false;
-  s.edges = 0;
   s.read_edges.clear();
   s.write_edges.clear();
   s.write_words.clear();
-  s.frame_ended = false;
-  // Every pixel taken belongs to a word read in the run (at its last pixel), or to the word
-  // at the head when the run stops.
-  const size_t max_pixels = 4 * size_t(std::min<uint64_t>(s.max_reads, s.max_edges) + 1);
-  if (run_left_.size() < max_pixels) run_left_.resize(max_pixels), run_right_.resize(max_pixels);
-  size_t pixels = 0;
-  run_packed_.clear();
-  const uint64_t pushed0 = matcher_->pushed();
-  const bool carried = pend_;  // a word packed before the run, written at its first edge
-  const uint32_t carried_word = wdata_;
-  uint64_t e = 0;
-  while (e < s.max_edges) {
-    bool stop = false;
-    if (pend_) {  // winc at edge e
-      pend_ = false;
-      s.write_edges.push_back(e);
-      if (!stepping_) {  // the frame's last word
-        done_ = true;
-        ++frames_;
-        ++e;
-        s.frame_ended = true;
-        break;
-      }
-      stop = s.write_edges.size() == s.max_writes;
-    }
-    // stepping_ (busy, and the last pixel not packed yet): edges e .. e + len - 1 all step.
-    uint64_t len = stop ? 1 : s.max_edges - e;
-    if (in_act_) len = std::min(len, uint64_t(word_end(xi_) - xi_ + 1));
-    len = std::min(len, out_act_ ? uint64_t(word_end(xo_) - xo_ + 1) : uint64_t(lead_ + 1));
-    const int n = int(len);
-    if (in_act_) {
-      const size_t word = s.read_edges.size();
-      const int sh = 8 * (xi_ & 3);
-      for (int i = 0; i < n; ++i) {
-        run_left_[pixels] = uint8_t(s.l_words[word] >> (sh + 8 * i));
-        run_right_[pixels++] = uint8_t(s.r_words[word] >> (sh + 8 * i));
-      }
-      const int last = xi_ + n - 1;
-      if (last == word_end(xi_)) {  // rinc at the stretch's last edge
-        s.read_edges.push_back(e + len - 1);
-        stop = stop || s.read_edges.size() == s.max_reads;
-      }
-      if (last == wm1_ && yi_ == hm1_) in_act_ = false;
-      if (last == wm1_) {
-        xi_ = 0;
-        ++yi_;
-      } else {
-        xi_ = last + 1;
-      }
-    }
-    if (out_act_) {
-      const int last = xo_ + n - 1;
-      run_packed_.push_back({yo_, xo_ & ~3, last, pushed0 + pixels});
-      if (last == word_end(xo_)) pend_ = true;  // word_out: winc on the next edge
-      if (last == wm1_ && yo_ == hm1_) stepping_ = out_act_ = false;
-      if (last == wm1_) {
-        xo_ = 0;
-        ++yo_;
-      } else {
-        xo_ = last + 1;
-      }
-    } else {
-      if (int64_t(len) == lead_ + 1) out_act_ = true;
-      lead_ -= int64_t(len);
-    }
-    e += len;
-    if (stop) break;
+  const uint64_t W = uint64_t(width_);
+  const uint64_t lead_edges = stepping_ && !out_act_ ? uint64_t(lead_ + 1) : 0;
+  const uint64_t in_left = in_act_ ? uint64_t(hm1_ - yi_) * W + uint64_t(width_ - xi_) : 0;
+  const uint64_t out_left = stepping_ ? uint64_t(hm1_ - yo_) * W + uint64_t(width_ - xo_) : 0;
+  const uint64_t carried = pend_ ? 1 : 0;  // a word packed before the run, written at its first edge
+  // The last word's write: the edge after its last pixel is packed (or the carried one).
+  const uint64_t frame_end = stepping_ ? lead_edges + out_left : 0;
+  uint64_t edges = std::min(s.max_edges, frame_end + 1);
+  const uint64_t read = nth_word_end(xi_, s.max_reads, in_left);
+  if (read != kNone) edges = std::min(edges, read + 1);
+  if (carried == s.max_writes) {
+    edges = 1;
+  } else if (stepping_) {
+    const uint64_t packed = nth_word_end(xo_, s.max_writes - carried, out_left);
+    if (packed != kNone) edges = std::min(edges, lead_edges + packed + 2);
   }
-  s.edges = e;
-  matcher_->push(run_left_.data(), run_right_.data(), pixels);  // the matcher once per run
-  if (carried) s.write_words.push_back(carried_word);
-  fill_packed_words(s);
+  s.edges = edges;
+  const uint64_t taken = take_inputs(s, std::min(edges, in_left));
+  // Outputs: the carried word, the lead, then one pixel per edge.
+  if (carried) s.write_edges.push_back(0), s.write_words.push_back(wdata_);
+  pend_ = false;
+  const uint64_t lead = std::min(edges, lead_edges);
+  lead_ -= int64_t(lead);
+  if (lead_edges && lead == lead_edges) out_act_ = true;
+  const uint64_t pack = stepping_ ? std::min(edges - lead, out_left) : 0;
+  const uint64_t pushed0 = matcher_->pushed() - taken;
+  for (uint64_t done = 0; done < pack;) {
+    const int end = word_end(xo_);
+    const int n = int(std::min(uint64_t(end - xo_ + 1), pack - done));
+    const int last = xo_ + n - 1;
+    const uint64_t e = lead + done + uint64_t(n) - 1;  // the edge packing `last`
+    check_inputs_arrived(last, yo_, pushed0 + std::min(e + 1, taken));
+    const uint32_t w = packed_word(yo_, xo_ & ~3, last);
+    acc_ = w & 0xFFFFFF;
+    if (last == end) {  // word_out: winc on the next edge, in this run or pending
+      wdata_ = w;
+      if (e + 1 < edges) s.write_edges.push_back(e + 1), s.write_words.push_back(w);
+      else pend_ = true;
+    }
+    if (last == wm1_ && yo_ == hm1_) stepping_ = out_act_ = false;
+    if (last == wm1_) {
+      xo_ = 0;
+      ++yo_;
+    } else {
+      xo_ = last + 1;
+    }
+    done += uint64_t(n);
+  }
+  s.frame_ended = !stepping_ && !pend_;  // the last word written at the run's last edge
+  if (s.frame_ended) {
+    done_ = true;
+    ++frames_;
+  }
 }
 
-// The words packed during a settled run, from the matcher: stretches of one output word merge
-// (the last one holds all its pixels so far); every complete word was written in the run or is
-// pending for the next edge.
-void PuModelCore::fill_packed_words(SettledRun& s) {
-  for (size_t i = 0; i < run_packed_.size(); ++i) {
-    const PackedWord& p = run_packed_[i];
-    check_inputs_arrived(p.x1, p.y, p.pushed);
-    const bool complete = p.x1 == word_end(p.x0);
-    const bool last = i + 1 == run_packed_.size();
-    if (!complete && !last) continue;  // the next stretch continues this word
-    const uint32_t w = packed_word(p.y, p.x0, p.x1);
-    if (last) acc_ = w & 0xFFFFFF;
-    if (!complete) continue;
-    wdata_ = w;
-    if (s.write_words.size() < s.write_edges.size()) s.write_words.push_back(w);  // else pending: the next edge's
+// The first n input pixels from the head words (one per edge, rinc at each word's last pixel),
+// into the matcher in one call; returns n.
+uint64_t PuModelCore::take_inputs(SettledRun& s, uint64_t n) {
+  if (run_left_.size() < n + 4) run_left_.resize(n + 4), run_right_.resize(n + 4);  // + a word's stores
+  size_t word = 0;
+  for (uint64_t done = 0; done < n;) {
+    const int end = word_end(xi_);
+    const int k = int(std::min(uint64_t(end - xi_ + 1), n - done));
+    // Pixel x of a line in byte x mod 4 (docs/rtl.md): a word's bytes from x on, as they lie.
+    const uint32_t l = s.l_words[word] >> (8 * (xi_ & 3)), r = s.r_words[word] >> (8 * (xi_ & 3));
+    std::memcpy(&run_left_[done], &l, 4);
+    std::memcpy(&run_right_[done], &r, 4);
+    const int last = xi_ + k - 1;
+    if (last == end) s.read_edges.push_back(done + uint64_t(k) - 1), ++word;
+    if (last == wm1_ && yi_ == hm1_) in_act_ = false;
+    if (last == wm1_) {
+      xi_ = 0;
+      ++yi_;
+    } else {
+      xi_ = last + 1;
+    }
+    done += uint64_t(k);
   }
+  matcher_->push(run_left_.data(), run_right_.data(), n);
+  return n;
 }
 
 std::unique_ptr<PuCore> make_pu_core(int arch, const std::string& core) {

@@ -52,14 +52,10 @@ class PuModelCore final : public PuCore {
   void run_settled(SettledRun& run);
 
  private:
-  // One output word packed during a settled run: pixels x0 .. x1 of row y, and how many input
-  // pixels the matcher had by then.
-  struct PackedWord {
-    int y, x0, x1;
-    uint64_t pushed;
-  };
   void check_inputs_arrived(int x_last, int y, uint64_t pushed) const;
-  void fill_packed_words(SettledRun& s);
+  static constexpr uint64_t kNone = ~uint64_t(0);
+  uint64_t nth_word_end(int x, uint64_t n, uint64_t left) const;
+  uint64_t take_inputs(SettledRun& s, uint64_t n);
   int word_end(int x) const { return std::min(x | 3, wm1_); }  // the last pixel of x's word
   uint32_t packed_word(int y, int x0, int x1) const;
   bool busy() const { return stepping_ || pend_; }
@@ -79,7 +75,6 @@ class PuModelCore final : public PuCore {
   int matcher_width_ = -1, matcher_height_ = -1, matcher_threshold_ = -1;
   // Scratch of run_settled(), kept to avoid allocations.
   std::vector<uint8_t> run_left_, run_right_;
-  std::vector<PackedWord> run_packed_;
 };
 
 // make_pu_core() for either implementation: "rtl" (Verilated) or "model" (this class).
