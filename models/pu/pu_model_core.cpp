@@ -5,8 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "golden/arch.h"
-
 namespace stereovp::pu {
 
 namespace {
@@ -16,8 +14,7 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "PuModelCore::run_settl
 }
 
 PuModelCore::PuModelCore(int arch) : arch_(arch) {
-  if (arch < 1 || arch > 5) throw std::invalid_argument("PU arch must be 1..5, got " + std::to_string(arch));
-  const auto& a = golden::arch_spec(arch);
+  const golden::ArchSpec& a = pu_arch_spec(arch);
   window_ = a.window;
   range_ = a.range;
   r_ = (window_ - 1) / 2;
@@ -267,12 +264,6 @@ uint64_t PuModelCore::take_inputs(SettledRun& s, uint64_t n) {
   }
   matcher_->push(run_left_.data(), run_right_.data(), n);
   return n;
-}
-
-std::unique_ptr<PuCore> make_pu_core(int arch, const std::string& core) {
-  if (core == "rtl") return make_pu_core(arch);
-  if (core == "model") return std::make_unique<PuModelCore>(arch);
-  throw std::invalid_argument("PU core must be 'rtl' or 'model', got '" + core + "'");
 }
 
 }  // namespace stereovp::pu
