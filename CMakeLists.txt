@@ -32,6 +32,7 @@ endif()
 # Warnings apply to the project's own code only (Verilator's generated code has its own flags).
 set(STEREOVP_WARNINGS -Wall -Wextra)
 
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/StereovpTest.cmake)
 
@@ -41,6 +42,11 @@ include(GoogleTest)
 # Shared data (Middlebury pairs) lives beside the project; tests that need it are told where.
 set(STEREOVP_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Directory holding middlebury/<set>/ (read-only test data, never committed)")
+
+# Build-tree files the install rules take (cmake/Install.cmake): the staged SDK headers
+# (sw/sdk) and the generated bash completion (platform).
+set(STEREOVP_SDK_INCLUDE_DIR ${CMAKE_BINARY_DIR}/sdk/include)
+set(STEREOVP_BASH_COMPLETION ${CMAKE_BINARY_DIR}/share/bash-completion/completions/stereovp)
 
 # The block diagram, in build order: golden reference first, then RTL, the TLM models,
 # the board top and CLI, then tests and benchmarks.
@@ -63,3 +69,4 @@ add_subdirectory(sw)
 add_subdirectory(platform)
 add_subdirectory(tests)
 add_subdirectory(bench)
+include(cmake/Install.cmake)

@@ -231,9 +231,13 @@ void apply_contention_key(mem::ContentionConfig& c, const std::string& key, cons
 
 void add_contention_command(CLI::App& app) {
   auto o = std::make_shared<ContentionOptions>();
-  CLI::App* sub = app.add_subcommand("contention", "Memory contention study on the thesis traffic (issue 4)");
-  sub->add_option("--policy", o->policy, "self-initiating | request | fixed-priority")->capture_default_str();
-  sub->add_option("--read-stop", o->read_stop, "lookahead | full (thesis text: stop on wfull)")->capture_default_str();
+  CLI::App* sub = app.add_subcommand("contention", "Memory contention study on the thesis traffic (controller, FIFOs and SSRAM models)");
+  sub->add_option("--policy", o->policy, "Arbitration policy")
+      ->type_name("{self-initiating,request,fixed-priority}")
+      ->capture_default_str();
+  sub->add_option("--read-stop", o->read_stop, "Read-burst stop (thesis text: stop on wfull)")
+      ->type_name("{lookahead,full}")
+      ->capture_default_str();
   sub->add_option("--sram-mhz", o->sram_mhz, "SRAM / controller clock")->capture_default_str();
   sub->add_option("--fifo-depth", o->fifo_depth, "words per port FIFO (power of two)")->capture_default_str();
   sub->add_option("--frames", o->frames, "camera frames simulated")->capture_default_str();
@@ -251,6 +255,7 @@ void add_contention_command(CLI::App& app) {
                 "bisect the lowest SRAM clock with no overflow/underflow (0.1 MHz), then run it");
   sub->add_option("--set", o->sets,
                   "configuration key=value of docs/platform.md (repeatable; keys: docs/contention.md)");
+  sub->footer("Example:\n  stereovp contention --policy request --sram-mhz 40 --frames 2 --json out/contention.json");
   sub->callback([o, sub] { run(*o, *sub); });
 }
 
