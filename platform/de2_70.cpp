@@ -118,8 +118,7 @@ De2_70::De2_70(sc_core::sc_module_name name, const De2_70Config& cfg,
 
 De2_70::~De2_70() = default;
 
-uint64_t De2_70::limit_from(LimitMemo& m, const mem::EdgeCalc& c, uint64_t horizon_edge) const {
-  if (horizon_edge == m.horizon) return m.limit;
+uint64_t De2_70::new_limit(LimitMemo& m, const mem::EdgeCalc& c, uint64_t horizon_edge) const {
   m.horizon = horizon_edge;
   const ps_t t = c.edge(horizon_edge + 1);
   // A few cycles of margin: a decision at cycle x looks at flags up to x + 2.
@@ -144,12 +143,6 @@ void De2_70::init_pu_limit() {
     LimitMemo m;
     if (pu_limit(h) != limit_from(m, pu_edges_, h)) throw std::logic_error("board: PU step limit closed form differs");
   }
-}
-
-uint64_t De2_70::pu_limit(uint64_t h) {
-  if (!pu_linear_) return limit_from(memo_[0], pu_edges_, h);
-  const uint64_t k = pu_k0_ + h * pu_step_;
-  return k > 4 ? k - 4 : 0;
 }
 
 uint64_t De2_70::step_limit() {

@@ -96,8 +96,16 @@ class De2_70 : private detail::De2_70Models, public sc_core::sc_module {
   struct LimitMemo {
     uint64_t horizon = mem::kNever, limit = mem::kNever;  // kNever maps to kNever: a valid initial entry
   };
-  uint64_t limit_from(LimitMemo& m, const mem::EdgeCalc& c, uint64_t horizon_edge) const;
-  uint64_t pu_limit(uint64_t h);
+  // Asked for every source before every controller step: the unchanged-horizon case inline.
+  uint64_t limit_from(LimitMemo& m, const mem::EdgeCalc& c, uint64_t horizon_edge) const {
+    return horizon_edge == m.horizon ? m.limit : new_limit(m, c, horizon_edge);
+  }
+  uint64_t new_limit(LimitMemo& m, const mem::EdgeCalc& c, uint64_t horizon_edge) const;
+  uint64_t pu_limit(uint64_t h) {
+    if (!pu_linear_) return limit_from(memo_[0], pu_edges_, h);
+    const uint64_t k = pu_k0_ + h * pu_step_;
+    return k > 4 ? k - 4 : 0;
+  }
   void init_pu_limit();
 
   mem::EdgeCalc ctrl_edges_;  // asked at every controller step: no divisions
