@@ -121,19 +121,31 @@ class Observers {
       inner(addr, n, e);
     };
   }
-  // A display frame that shows words of two different frames of the buffer's writer is torn.
+  // A display frame is torn when it shows words of two different frames of the buffer's writer,
+  // or, inside the image area, written words beside never-written ones: a buffer being written
+  // for the first time. The padding around a narrower image is never written and does not count.
+  // The VGA port reads its frames in screen order, 160 words a line.
   void watch_display(mem::PortHooks& h) {
     h.base_of_frame = [this, base = std::move(h.base_of_frame)](uint32_t n) {
-      vga_frame_tag_ = ~0ull;
-      vga_frame_torn_ = false;
+      shown_ = ShownFrame{};
       return base(n);
     };
-    h.word_read = [this](uint32_t addr, uint32_t, uint64_t) {
+    const uint32_t image_words = uint32_t(board_.config().pu.width + 3) / 4;
+    const uint32_t image_lines = uint32_t(board_.config().pu.height);
+    h.word_read = [this, image_words, image_lines](uint32_t addr, uint32_t, uint64_t) {
+      const uint64_t k = shown_.words++;
+      constexpr uint32_t kLine = vga::VgaTiming::kWordsPerLine;
+      const bool in_image = k % kLine < image_words && k / kLine < image_lines;
       const mem::SramTag tag = addr < mem::SramArray::kWords ? board_.sram().array().tag(addr) : mem::SramTag{};
-      if (tag.port == mem::SramTag::kNoPort) return;
-      if (vga_frame_tag_ == ~0ull) vga_frame_tag_ = tag.frame;
-      else if (tag.frame != vga_frame_tag_ && !vga_frame_torn_) {
-        vga_frame_torn_ = true;
+      if (tag.port == mem::SramTag::kNoPort) {
+        shown_.unwritten |= in_image;
+      } else {
+        shown_.written |= in_image;
+        if (shown_.tag == ~0ull) shown_.tag = tag.frame;
+        else shown_.mixed |= tag.frame != shown_.tag;
+      }
+      if (!shown_.torn && (shown_.mixed || (shown_.written && shown_.unwritten))) {
+        shown_.torn = true;
         ++display_tears_;
       }
     };
@@ -162,8 +174,12 @@ class Observers {
   De2_70& board_;
   BoardControl& control_;
   board::TornFrameCheck& torn_;
-  uint64_t display_tears_ = 0, vga_frame_tag_ = ~0ull;
-  bool vga_frame_torn_ = false;
+  struct ShownFrame {  // the display frame the VGA port is reading
+    uint64_t words = 0, tag = ~0ull;
+    bool written = false, unwritten = false, mixed = false, torn = false;
+  };
+  uint64_t display_tears_ = 0;
+  ShownFrame shown_;
   std::vector<uint32_t> pending_;  // disparity frames written, not yet read back
   std::map<uint32_t, cv::Mat> disparity_;
   int64_t latest_ = -1;  // newest disparity frame read back

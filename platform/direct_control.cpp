@@ -102,14 +102,19 @@ void FrameBuffers::read_done(int c, uint32_t n, ps_t t) {
   }
 }
 
+// Before the first frame is complete, a buffer nobody writes shows its power-up contents; with
+// only one buffer the monitor shows it being written (a display tear the board counts).
 uint32_t FrameBuffers::display_base(vga::DisplayMode mode) const {
-  if (mode == vga::DisplayMode::kDisparity)
-    return latest_disp_ < 0 ? disp_base_[0] : disp_base_[size_t(latest_disp_) % disp_base_.size()];
+  if (mode == vga::DisplayMode::kDisparity)  // the PU writes frame n into buffer n % size
+    return latest_disp_ < 0 ? disp_base_.back() : disp_base_[size_t(latest_disp_) % disp_base_.size()];
   const Camera& k = cam_[mode == vga::DisplayMode::kLeft ? 0 : 1];
   const Buf* best = nullptr;
   for (const Buf& b : k.bufs)
     if (b.has_frame && (!best || b.frame > best->frame)) best = &b;
-  return best ? best->base : k.bufs[0].base;
+  if (best) return best->base;
+  for (const Buf& b : k.bufs)
+    if (b.state != State::kWriting) return b.base;
+  return k.bufs[0].base;
 }
 
 // ---------------------------------------------------------------- sensors

@@ -52,7 +52,8 @@ class FrameBuffers {
   void read_done(int c, uint32_t n, mem::ps_t t);
   uint32_t disparity_base(uint32_t n) const { return disp_base_[n % disp_base_.size()]; }
   void disparity_done(uint32_t n) { latest_disp_ = n; }
-  // What the VGA shows for a display frame: newest complete buffer of the chosen source.
+  // What the VGA shows for a display frame: newest complete buffer of the chosen source, else one
+  // not being written.
   uint32_t display_base(vga::DisplayMode mode) const;
 
  private:
