@@ -25,6 +25,8 @@ add_dependencies(test_firmware_so stereovp)
 stereovp_test_firmware(fw_boot_capture SOURCES firmware/boot_capture_so.c
   ${PROJECT_SOURCE_DIR}/sw/scenarios/boot_capture/boot_capture.c)
 target_include_directories(fw_boot_capture PRIVATE ${STEREOVP_SDK_INCLUDE_DIR}/stereovp)
+stereovp_test_firmware(fw_vga_on_pu_output SOURCES firmware/vga_on_pu_output.c)
+target_include_directories(fw_vga_on_pu_output PRIVATE ${STEREOVP_SDK_INCLUDE_DIR}/stereovp)
 stereovp_test_firmware(fw_crash_null SOURCES firmware/crash.c DEFINES CRASH_NULL)
 stereovp_test_firmware(fw_crash_div SOURCES firmware/crash.c DEFINES CRASH_DIV)
 stereovp_test_firmware(fw_crash_stack SOURCES firmware/crash.c DEFINES CRASH_STACK)

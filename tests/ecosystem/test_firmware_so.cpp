@@ -1,6 +1,7 @@
 // Firmware shared objects (`stereovp run --firmware PATH/libfw.so`, platform/firmware_loader.h):
 // one runs exactly as the built-in program it was built from; bad objects are refused before
-// the run; a fault in the firmware's own code ends the run with exit status 5 and stats.json.
+// the run; a fault in the firmware's own code ends the run with exit status 5 and stats.json; a
+// monitor pointed at the buffer being written counts display tears.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -72,6 +73,19 @@ TEST_F(FirmwareSo, RunsExactlyAsTheBuiltInProgramItWasBuiltFrom) {
     (*s)["firmware"].erase("program");
   }
   EXPECT_EQ(sa, sb) << sa.dump(1) << "\n" << sb.dump(1);
+}
+
+// With firmware the monitor shows whatever PORT6 points at: pointed at the buffer the PU writes,
+// it shows frame 0 partly written, and that is a display tear (reported, not loss). The built-in
+// programs show the other buffer until a frame is done and count none.
+TEST_F(FirmwareSo, AMonitorOnTheBufferBeingWrittenCountsDisplayTears) {
+  const auto a = run(so("fw_vga_on_pu_output"), "on_pu", "--frames 1");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_GT(stats("on_pu")["vga"]["display_tears"].get<int>(), 0);
+  EXPECT_FALSE(stats("on_pu")["data_lost"].get<bool>());
+  const auto b = run("boot_capture", "builtin", "--frames 1");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(stats("builtin")["vga"]["display_tears"].get<int>(), 0);
 }
 
 TEST_F(FirmwareSo, ARunIsReproducedFromItsConfigJsonInAnotherDirectory) {
