@@ -75,7 +75,9 @@ TEST(FrameBuffers, SingleBufferGivesTheNewestFrameAndNeverSkips) {
 
 TEST(FrameBuffers, TheMonitorShowsTheNewestCompleteBuffer) {
   FrameBuffers fb(sram_layout(true, 640, 480));
-  EXPECT_EQ(fb.display_base(vga::DisplayMode::kDisparity), 4 * S);  // power-up: the first buffer
+  // Before any frame is complete: the buffer the PU does not write first (power-up black).
+  EXPECT_EQ(fb.disparity_base(0), 4 * S);
+  EXPECT_EQ(fb.display_base(vga::DisplayMode::kDisparity), 5 * S);
   fb.disparity_done(0);
   EXPECT_EQ(fb.display_base(vga::DisplayMode::kDisparity), 4 * S);
   fb.disparity_done(1);
@@ -83,8 +85,11 @@ TEST(FrameBuffers, TheMonitorShowsTheNewestCompleteBuffer) {
   EXPECT_EQ(fb.disparity_base(2), 4 * S);
   EXPECT_EQ(fb.display_base(vga::DisplayMode::kLeft), 0u);
   ASSERT_TRUE(fb.start_capture(0, 0));
+  EXPECT_EQ(fb.write_base(0, 0), 0u);
+  EXPECT_EQ(fb.display_base(vga::DisplayMode::kLeft), S);  // not the buffer being written
   ASSERT_TRUE(fb.start_capture(0, 0));
   fb.frame_written(0, 0, 10);
+  EXPECT_EQ(fb.display_base(vga::DisplayMode::kLeft), 0u);  // camera frame 0 complete
   fb.frame_written(0, 1, 20);
   EXPECT_EQ(fb.display_base(vga::DisplayMode::kLeft), S);  // camera frame 1 is newer
   EXPECT_EQ(fb.display_base(vga::DisplayMode::kRight), 2 * S);
