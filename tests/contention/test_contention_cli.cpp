@@ -17,11 +17,7 @@ namespace {
 
 const std::string kBin = std::string(STEREOVP_BIN_DIR) + "/stereovp";
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("stereovp_contention_" + name);
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return stereovp::testing::scratch_dir("stereovp_contention", name); }
 
 TEST(ContentionCli, CleanRunExitsZeroAndWritesJson) {
   const fs::path d = scratch("clean");

@@ -13,28 +13,20 @@
 #include "golden/camera_gray.h"
 #include "golden/matcher.h"
 #include "golden/scene.h"
+#include "json_file.h"
 #include "run_command.h"
 #include "shared_data.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using stereovp::testing::load_json;
 using stereovp::testing::run_command;
 
 namespace {
 
 constexpr int kExitDataLost = 4, kExitFirmwareFailed = 5;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("stereovp_fw_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-json load_json(const fs::path& p) {
-  std::ifstream f(p);
-  return json::parse(f);
-}
+fs::path scratch(const std::string& name) { return stereovp::testing::scratch_dir("stereovp_fw", name); }
 
 struct FwRun {
   int status;

@@ -15,28 +15,20 @@
 
 #include "golden/camera_gray.h"
 #include "golden/matcher.h"
+#include "json_file.h"
 #include "run_command.h"
 #include "shared_data.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using stereovp::testing::load_json;
 using stereovp::testing::run_command;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("stereovp_run_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return stereovp::testing::scratch_dir("stereovp_run", name); }
 
 std::string bin() { return stereovp::testing::stereovp_binary().string(); }
-
-json load_json(const fs::path& p) {
-  std::ifstream f(p);
-  return json::parse(f);
-}
 
 // The stats a run must reproduce exactly, whatever core: everything but wall-clock figures.
 json comparable(json s) {

@@ -1,6 +1,7 @@
 #pragma once
 // Runs a command line through /bin/sh and captures its exit status, stdout and stderr.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -21,6 +22,16 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
+}
+
+// A fresh, empty scratch directory named after the test program's prefix, the process and the
+// case, so that test programs run in parallel (ctest -j, several checkouts) never share one.
+inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
 }
 
 inline CommandResult run_command(const std::string& cmd, const std::filesystem::path& scratch) {

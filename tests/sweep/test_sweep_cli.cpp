@@ -20,12 +20,7 @@ namespace {
 const std::string kBin = std::string(STEREOVP_BIN_DIR) + "/stereovp";
 const std::string kSmall = std::string(STEREOVP_SOURCE_DIR) + "/tests/sweep/small_contention.json";
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("stereovp_sweep_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return stereovp::testing::scratch_dir("stereovp_sweep", name); }
 
 fs::path write_spec(const fs::path& dir, const std::string& text) {
   const fs::path p = dir / "spec.json";

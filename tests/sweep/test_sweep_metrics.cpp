@@ -84,9 +84,7 @@ void check(const std::string& command, const std::vector<nlohmann::json>& docs) 
 }
 
 TEST(SweepMetrics, RunVocabularyIsStatsJson) {
-  const fs::path d = fs::temp_directory_path() / "stereovp_sweep_metrics_run";
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = stereovp::testing::scratch_dir("stereovp_sweep_metrics", "run");
   const auto a = run_command(kBin + " run --quiet --frames 1 --set input.scene_width=160 --set input.scene_height=120 --out " +
                                  (d / "plain").string(), d);
   ASSERT_EQ(a.status, 0) << a.err;
@@ -97,8 +95,7 @@ TEST(SweepMetrics, RunVocabularyIsStatsJson) {
 }
 
 TEST(SweepMetrics, ContentionVocabularyIsTheContentionJson) {
-  const fs::path d = fs::temp_directory_path() / "stereovp_sweep_metrics_contention";
-  fs::create_directories(d);
+  const fs::path d = stereovp::testing::scratch_dir("stereovp_sweep_metrics", "contention");
   const auto r = run_command(kBin + " contention --frames 1 --find-min-clock --fifo-depth 128 --json " +
                                  (d / "c.json").string(), d);
   ASSERT_EQ(r.status, 0) << r.err;
