@@ -51,6 +51,7 @@ set(STEREOVP_BASH_COMPLETION ${CMAKE_BINARY_DIR}/share/bash-completion/completio
 # The block diagram, in build order: golden reference first, then RTL, the TLM models,
 # the board top and CLI, then tests and benchmarks.
 add_subdirectory(models/time)
+add_subdirectory(models/trace)
 add_subdirectory(models/golden)
 add_subdirectory(models/camera)
 add_subdirectory(models/i2c)
