@@ -87,6 +87,7 @@ void read_memory(const Reader& r, BoardConfig& c) {
   c.memory.request_read_threshold = r.range<unsigned>("memory.request_read_threshold", 0, 4096);
   c.memory.burst_length = r.range<unsigned>("memory.burst_length", 1, 4096);
   c.memory.quantum_us = r.range<double>("memory.quantum_us", 0, 10000);
+  c.memory.engine = mem::parse_engine(r.one_of("memory.engine", {"batch", "step"}));
 }
 
 void read_pu_vga_board(const Reader& r, BoardConfig& c) {

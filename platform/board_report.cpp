@@ -59,6 +59,7 @@ json memory_json(De2_70& board, const SramLayout& layout, const json& ctrl) {
           {"disparity_buffers", layout.disparity_bases.size()},
           {"frame_bytes", uint64_t(layout.buffer_words) * 4},
           {"controller_busy_fraction", engine.cycle() ? double(engine.busy_cycles()) / double(engine.cycle()) : 0.0},
+          {"controller_engine", mem::to_string(engine.config().engine)},
           {"controller_cycles", engine.cycle()},
           {"controller_decisions", engine.decisions()},
           {"controller_waits", board.memctrl().waits()},

@@ -24,7 +24,7 @@ namespace {
 constexpr int kExitWordsLost = 4;
 
 struct ContentionOptions {
-  std::string policy = "self-initiating", read_stop = "lookahead", json;
+  std::string policy = "self-initiating", read_stop = "lookahead", engine = "step", json;
   double sram_mhz = 50.0, vga_mhz = 25.175, cam_mhz = 96.0, pu_mhz = 10.0;
   unsigned fifo_depth = 32, frames = 2;
   double cam_phase = 0.0;
@@ -118,6 +118,7 @@ void run(const ContentionOptions& o, const CLI::App& sub) {
   mem::ContentionConfig c;
   c.policy = mem::parse_policy(o.policy);
   c.read_stop = mem::parse_read_stop(o.read_stop);
+  c.engine = mem::parse_engine(o.engine);
   c.sram_mhz = o.sram_mhz;
   c.vga_mhz = o.vga_mhz;
   c.cam_mhz = o.cam_mhz;
@@ -173,6 +174,7 @@ const std::vector<ContentionKey>& contention_keys() {
       {"memory.fifo_depth", "--fifo-depth", 32u},
       {"memory.policy", "--policy", "self-initiating"},
       {"memory.read_stop", "--read-stop", "lookahead"},
+      {"memory.engine", "--engine", "step"},
       {"memory.burst_length", "--max-burst --fp-length", 0u},
       {"memory.request_write_threshold", "", 0u},
       {"memory.request_read_threshold", "", 0u},
@@ -210,6 +212,7 @@ void apply_contention_key(mem::ContentionConfig& c, const std::string& key, cons
     else if (key == "memory.fifo_depth") c.fifo_depth = v.get<unsigned>();
     else if (key == "memory.policy") c.policy = mem::parse_policy(v.get<std::string>());
     else if (key == "memory.read_stop") c.read_stop = mem::parse_read_stop(v.get<std::string>());
+    else if (key == "memory.engine") c.engine = mem::parse_engine(v.get<std::string>());
     else if (key == "memory.burst_length") c.max_burst = c.fp_length = v.get<unsigned>();
     else if (key == "memory.request_write_threshold") c.write_threshold = v.get<unsigned>();
     else if (key == "memory.request_read_threshold") c.read_threshold = v.get<unsigned>();
@@ -237,6 +240,9 @@ void add_contention_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--read-stop", o->read_stop, "Read-burst stop (thesis text: stop on wfull)")
       ->type_name("{lookahead,full}")
+      ->capture_default_str();
+  sub->add_option("--engine", o->engine, "Controller engine (the same results; step is the reference)")
+      ->type_name("{batch,step}")
       ->capture_default_str();
   sub->add_option("--sram-mhz", o->sram_mhz, "SRAM / controller clock")->capture_default_str();
   sub->add_option("--fifo-depth", o->fifo_depth, "words per port FIFO (power of two)")->capture_default_str();

@@ -28,6 +28,7 @@ De2_70Config de2_70_config(const BoardConfig& cfg, const SramLayout& layout, cv:
 
   mem::CtrlConfig& cc = h.controller;
   cc.clk = h.ctrl;
+  cc.engine = cfg.memory.engine;
   cc.policy = cfg.memory.policy;
   cc.read_stop = cfg.memory.read_stop;
   cc.write_threshold = cfg.memory.request_write_threshold;
@@ -89,6 +90,7 @@ De2_70Models::De2_70Models(const De2_70Config& cfg, std::array<std::unique_ptr<c
 
   memctrl_ = std::make_unique<mem::MemCtrl>("memctrl", cfg.controller, fifos_);
   memctrl_->socket.bind(sram_.socket);
+  memctrl_->set_tag_backdoor(&sram_.array());
   memctrl_->set_quantum(cfg.quantum_ps);
   pu_ = std::make_unique<pu::PuModule>("pu", cfg.pu, fifos_[size_t(port::kPuLeft)], fifos_[size_t(port::kPuRight)],
                                        fifos_[size_t(port::kDisparity)]);

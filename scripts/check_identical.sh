@@ -8,6 +8,10 @@
 #   --quick  only the first five configurations
 # IGNORE_KEYS="a.b c.d" (environment): dotted keys dropped from config.json and stats.json before
 #   comparing, for a change that adds a configuration key on purpose (say which in the note).
+# NEW_SET="k=v ..." (environment): `--set k=v` for the new binary only, e.g. NEW_SET="memory.engine=batch"
+#   compares the batch engine with a reference binary's step engine (IGNORE_KEYS then names the
+#   engine key and the engine-internal counters, docs/timing-model.md "Engines").
+# LONG=1 (environment): also the 10-frame runs of both cores (arch 5 model and RTL, arch 1 RTL).
 set -uo pipefail
 if [ $# -lt 2 ]; then
   echo "usage: $0 REF_BIN NEW_BIN [--quick]" >&2
@@ -49,6 +53,16 @@ CASES=(
   "fw_boot_sram40|5|--firmware boot_capture --set clocks.sram_mhz=40"
 )
 [ "$QUICK" = "--quick" ] && CASES=("${CASES[@]:0:5}")
+if [ "${LONG:-}" = 1 ]; then
+  CASES+=(
+    "model_10|0|--frames 10"
+    "rtl5_10|0|--frames 10 --core rtl"
+    "rtl1_10|0|--frames 10 --core rtl --arch 1"
+    "sram40_10|4|--frames 10 --set clocks.sram_mhz=40"
+  )
+fi
+NEW_ARGS=()
+for kv in ${NEW_SET:-}; do NEW_ARGS+=(--set "$kv"); done
 
 fail=0
 run_one() {  # bin dir args...
@@ -106,7 +120,7 @@ for c in "${CASES[@]}"; do
   # shellcheck disable=SC2086
   run_one "$REF" "$T/ref/$name" $args
   # shellcheck disable=SC2086
-  run_one "$NEW" "$T/new/$name" $args
+  run_one "$NEW" "$T/new/$name" $args "${NEW_ARGS[@]}"
   diffs=""
   for f in rc stderr stdout stats files; do
     cmp -s "$T/ref/$name/$f" "$T/new/$name/$f" || diffs="$diffs $f"

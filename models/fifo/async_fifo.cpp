@@ -97,7 +97,7 @@ unsigned AsyncFifo::wlevel_after(std::int64_t k) { return level_after<kWrite>(k)
 unsigned AsyncFifo::rlevel_after(std::int64_t i) { return level_after<kRead>(i); }
 
 template <AsyncFifo::Side S>
-void AsyncFifo::accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out) {
+void AsyncFifo::record(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out) {
   Log& l = log_[S];
   if constexpr (S == kWrite) {
     mem_[l.total() & dmask_] = in & mask_;
@@ -107,8 +107,13 @@ void AsyncFifo::accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t*
   l.push(t);
   if (l.tot - l.base == kGcThreshold + 1) update_gc_due();
   last_edge_[S] = static_cast<std::int64_t>(k);
+  ++(S == kWrite ? stats_.writes : stats_.reads);
+}
+
+template <AsyncFifo::Side S>
+void AsyncFifo::accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out) {
+  record<S>(k, t, in, out);
   if constexpr (S == kWrite) {
-    ++stats_.writes;
     // The level is W - R(< t(k-1)) <= W - synced_seen for an attached writer (a lower bound of R
     // at an edge <= k-1): the level, and its search, only when it can raise the high water.
     // A write is accepted only below the depth, so no level exceeds it: once the mark is the
@@ -119,8 +124,6 @@ void AsyncFifo::accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t*
     } else if (!x.sched || x.synced_edge > static_cast<std::int64_t>(k) - 1 || w_total() - x.synced_seen > stats_.high_water) {
       stats_.high_water = std::max(stats_.high_water, level_after<kWrite>(static_cast<std::int64_t>(k)));
     }
-  } else {
-    ++stats_.reads;
   }
   log_[0].newest = log_[1].newest = std::max(log_[0].newest, t);
   maybe_gc();
@@ -237,7 +240,7 @@ ps_t AsyncFifo::attached_accept_time(std::uint64_t n, ps_t t_limit) {
   return l.t[n - 1 - l.base];
 }
 
-bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
+ps_t AsyncFifo::direct_write_ps(std::uint64_t k) {
   if (ext_[kWrite].sched) throw std::logic_error("AsyncFifo: write side is attached to a schedule");
   if (static_cast<std::int64_t>(k) <= last_direct_edge_[kWrite])
     throw std::logic_error("AsyncFifo: write edges must increase");
@@ -249,6 +252,45 @@ bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
     throw std::logic_error("fifo " + cfg_.name + ": write behind the evaluated reader (causality)");
   last_direct_edge_[kWrite] = static_cast<std::int64_t>(k);
   last_direct_ps_[kWrite] = t;
+  return t;
+}
+
+std::uint64_t AsyncFifo::reads_before_write_edge(std::int64_t j) {
+  if (j < 0) return 0;  // before edge 0: the synchronizer's reset value
+  // Stored by the level after edge j + 1. Final only for an attached reader, which this FIFO
+  // evaluates itself (a direct one may still read before tw(j)).
+  const unsigned slot = static_cast<unsigned>(j + 1) & 1;
+  if (r_before_edge_[slot] == j + 1 && ext_[kRead].sched) return r_before_[slot];
+  const ps_t t = edge(kWrite, static_cast<std::uint64_t>(j));
+  if (ext_[kRead].sched) advance_side<kRead>(t);
+  return log_[kRead].count_lt(t);
+}
+
+unsigned AsyncFifo::wlevel_after_cached(std::uint64_t k) {
+  const std::uint64_t r1 = reads_before_write_edge(static_cast<std::int64_t>(k) - 1);
+  r_before_edge_[k & 1] = static_cast<std::int64_t>(k);
+  r_before_[k & 1] = r1;
+  return static_cast<unsigned>(w_total() - r1);
+}
+
+bool AsyncFifo::write_edge_cached(std::uint64_t k, std::uint32_t data) {
+  const ps_t t = direct_write_ps(k);
+  // Full after edge k-1 (write_edge's flag_after): W - R(< tw(k-3)) == depth, R counted as 0
+  // while the synchronizer holds its reset value, never full at reset.
+  if (k >= 1 && w_total() - (k >= 3 ? reads_before_write_edge(static_cast<std::int64_t>(k) - 3) : 0) == cfg_.depth) {
+    stats_.overflow.add(t);
+    return false;
+  }
+  record<kWrite>(k, t, data, nullptr);
+  // accept()'s high water: the level after edge k (evaluating the reader to tw(k-1), as it does).
+  stats_.high_water = std::max(stats_.high_water, wlevel_after_cached(k));
+  log_[0].newest = log_[1].newest = std::max(log_[0].newest, t);
+  maybe_gc();
+  return true;
+}
+
+bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
+  const ps_t t = direct_write_ps(k);
   if (flag_after<kWrite>(static_cast<std::int64_t>(k) - 1)) {
     stats_.overflow.add(t);
     return false;

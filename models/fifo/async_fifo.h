@@ -69,6 +69,12 @@ class AsyncFifo {
   // read_edge for a caller that has just asked rempty_after(i - 1) and found the FIFO not empty
   // (the burst loop of a write port): the same access, without asking the flag again.
   void read_edge_nonempty(std::uint64_t i, std::uint32_t* data);
+  // The controller's side of a read burst in the batch engine: write_edge(k, data) and
+  // wlevel_after(k) with the same accesses, statistics, results and evaluation of an attached
+  // reader, but each edge's synchronized count R(< tw(k-1)) looked up once: it is the level's
+  // after edge k and, two edges later, the full flag's R(< tw(k-3)) of the write at k+2.
+  bool write_edge_cached(std::uint64_t k, std::uint32_t data);
+  unsigned wlevel_after_cached(std::uint64_t k);
   // Word a FWFT read at edge i would return (the head), valid when not empty.
   std::uint32_t head() const { return mem_[r_total() & dmask_]; }
 
@@ -183,6 +189,15 @@ class AsyncFifo {
     run_attached<A>(t, kNever);
   }
   template <Side S> void accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);  // t = edge(S, k)
+  // accept() less the high-water update (which needs the other side's synchronized count).
+  template <Side S> void record(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t* out);
+  ps_t direct_write_ps(std::uint64_t k);  // write_edge's checks and bookkeeping; the edge's time
+  // R(< tw(j)) for the controller's write side: the level after edge k stores R(< tw(k-1)) in
+  // slot k & 1 (the last two edges asked); counts before a time never change once the reader has
+  // been evaluated past it.
+  std::uint64_t reads_before_write_edge(std::int64_t j);
+  std::int64_t r_before_edge_[2] = {-1, -1};
+  std::uint64_t r_before_[2] = {0, 0};
   ps_t direct_read_ps(std::uint64_t i);  // read_edge's checks and bookkeeping; the edge's time
   [[noreturn]] void throw_undeclared(Side s, std::uint64_t horizon, ps_t t_limit) const;
   [[noreturn]] void throw_backwards() const;

@@ -20,6 +20,12 @@ ReadStop parse_read_stop(const std::string& s) {
   if (s == "full") return ReadStop::kFull;
   throw InputError("unknown read-stop rule '" + s + "' (lookahead, full)");
 }
+Engine parse_engine(const std::string& s) {
+  if (s == "batch") return Engine::kBatch;
+  if (s == "step") return Engine::kStep;
+  throw InputError("unknown controller engine '" + s + "' (batch, step)");
+}
+std::string to_string(Engine e) { return e == Engine::kBatch ? "batch" : "step"; }
 std::string to_string(Policy p) {
   switch (p) {
     case Policy::kSelfInitiating: return "self-initiating";

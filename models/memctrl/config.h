@@ -26,10 +26,16 @@ std::string port_name(int p);  // "W0".."W3", "R0".."R3"
 
 enum class Policy { kSelfInitiating, kRequest, kFixedPriority };
 enum class ReadStop { kLookahead, kFull };
+// Which implementation of the same controller runs (docs/timing-model.md, "Engines"): `step`,
+// the reference engine, asks the FIFOs' flags at every decision and word; `batch` gives the same
+// bursts, accesses and counters with less work per idle visit and per word.
+enum class Engine { kStep, kBatch };
 Policy parse_policy(const std::string& s);      // InputError on unknown names
 ReadStop parse_read_stop(const std::string& s);
+Engine parse_engine(const std::string& s);
 std::string to_string(Policy p);
 std::string to_string(ReadStop r);
+std::string to_string(Engine e);
 
 // Address generator of one port: words_per_line consecutive words per line, lines line_stride
 // words apart, lines_per_frame lines, then wrap to base and count a frame.
@@ -43,6 +49,7 @@ struct AddrGenConfig {
 
 struct CtrlConfig {
   Clock clk = Clock::mhz(50.0);
+  Engine engine = Engine::kStep;
   Policy policy = Policy::kSelfInitiating;
   ReadStop read_stop = ReadStop::kLookahead;
   std::array<AddrGenConfig, kPorts> ports{};

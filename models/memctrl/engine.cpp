@@ -36,6 +36,7 @@ void Controller::enable_port(int p, const AddrGenConfig& geometry) {
   g.enable = true;
   cfg_.ports.at(static_cast<std::size_t>(p)) = g;
   gen_[p].restart(g);
+  ++epoch_;
 }
 
 std::uint64_t Controller::max_words(int p) const {
@@ -142,6 +143,9 @@ void Controller::account(const BurstRecord& r) {
   if (record_bursts) bursts.push_back(r);
 }
 
+// The engines' bursts differ only in how a read burst asks its FIFO (batch: write_edge_cached and
+// wlevel_after_cached, the same accesses and answers with one count look-up per edge).
+template <bool kBatch>
 BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decision) {
   AsyncFifo* f = fifos_[p];
   AddrGen& g = gen_[p];
@@ -190,7 +194,7 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
     std::uint64_t a = c + 1;
     for (;;) {
       if (!pend.empty() && pend.front().edge == a) {
-        if (!f->write_edge(a, pend.front().data)) ++r.late;
+        if (!(kBatch ? f->write_edge_cached(a, pend.front().data) : f->write_edge(a, pend.front().data))) ++r.late;
         pend.pop_front();
       }
       frame_base(p);
@@ -203,7 +207,7 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
       if (cont && cfg_.policy != Policy::kFixedPriority) {
         const std::int64_t k = static_cast<std::int64_t>(a);
         if (cfg_.read_stop == ReadStop::kFull) cont = !f->wfull_after(k);
-        else cont = f->wlevel_after(k) + pend.size() < depth_;
+        else cont = (kBatch ? f->wlevel_after_cached(a) : f->wlevel_after(k)) + pend.size() < depth_;
       }
       // A frame the board top has not released yet ends the burst at the frame boundary.
       // (Gated only at a frame start: the common mid-frame word skips the hook call.)
@@ -211,8 +215,10 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
       if (!cont) break;
       ++a;
     }
-    for (; !pend.empty(); pend.pop_front())
-      if (!f->write_edge(pend.front().edge, pend.front().data)) ++r.late;
+    for (; !pend.empty(); pend.pop_front()) {
+      const Pending& w = pend.front();
+      if (!(kBatch ? f->write_edge_cached(w.edge, w.data) : f->write_edge(w.edge, w.data))) ++r.late;
+    }
     *next_decision = a + 4;  // data cycles a+1, a+2, IDLE a+3, next CHECK/ARB a+4
   }
   mem_->burst_done(p, is_read_port(p), r.start_cycle, r.words);
@@ -221,16 +227,22 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
 }
 
 Controller::Step Controller::step(std::uint64_t limit) {
+  return cfg_.engine == Engine::kBatch ? decide<true>(limit) : decide<false>(limit);
+}
+
+// One decision of either engine: they differ only in how has_work and earliest_work are answered.
+template <bool kBatch>
+Controller::Step Controller::decide(std::uint64_t limit) {
   Step s;
   const std::uint64_t c = cycle_;
   ++decisions_;
   if (cfg_.policy == Policy::kSelfInitiating) {
     const std::size_t N = cfg_.visit_order.size();
     const int p = cfg_.visit_order[pos_];
-    if (has_work(p, c)) {
+    if (kBatch ? batch_has_work(p, c) : has_work(p, c)) {
       std::uint64_t next = 0;
       s.burst = true;
-      s.rec = serve(p, c, &next);
+      s.rec = serve<kBatch>(p, c, &next);
       cycle_ = next;
       pos_ = (pos_ + 1) % N;
     } else {
@@ -245,7 +257,8 @@ Controller::Step Controller::step(std::uint64_t limit) {
         const int q = cfg_.visit_order[j];
         const std::uint64_t first_visit = c + k;
         if (first_visit >= limit || first_visit >= best) break;
-        const std::uint64_t w = earliest_work(q, first_visit, std::min(best, limit));
+        const std::uint64_t lim = std::min(best, limit);
+        const std::uint64_t w = kBatch ? batch_earliest_work(q, first_visit, lim) : earliest_work(q, first_visit, lim);
         if (w == kNever) continue;
         const std::uint64_t v = first_visit + ((w - first_visit) + N - 1) / N * N;
         if (v < best && v < limit) {
@@ -264,10 +277,10 @@ Controller::Step Controller::step(std::uint64_t limit) {
     }
   } else {
     for (int p : cfg_.priority) {
-      if (has_work(p, c)) {
+      if (kBatch ? batch_has_work(p, c) : has_work(p, c)) {
         std::uint64_t next = 0;
         s.burst = true;
-        s.rec = serve(p, c, &next);
+        s.rec = serve<kBatch>(p, c, &next);
         cycle_ = next;
         s.next_cycle = cycle_;
         return s;
@@ -275,7 +288,8 @@ Controller::Step Controller::step(std::uint64_t limit) {
     }
     std::uint64_t best = kNever;
     for (int p : cfg_.priority) {
-      const std::uint64_t w = earliest_work(p, c + 1, std::min(best, limit));
+      const std::uint64_t lim = std::min(best, limit);
+      const std::uint64_t w = kBatch ? batch_earliest_work(p, c + 1, lim) : earliest_work(p, c + 1, lim);
       if (w != kNever && w < best) best = w;
     }
     cycle_ = best == kNever || best >= limit ? std::max(limit, c + 1) : best;

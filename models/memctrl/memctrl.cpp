@@ -94,7 +94,7 @@ bool MemCtrl::TlmBackend::transport(tlm::tlm_command cmd, std::uint32_t word_add
 std::uint32_t MemCtrl::TlmBackend::read_word(int, std::uint32_t addr, std::uint64_t) {
   std::uint32_t v = 0;
   const std::uint64_t b = std::uint64_t(addr) * 4;
-  if (dmi_valid && b >= dmi.get_start_address() && b + 3 <= dmi.get_end_address()) {
+  if (dmi_covers(addr, 1)) {
     std::memcpy(&v, dmi.get_dmi_ptr() + (b - dmi.get_start_address()), 4);
     if (!in_read_burst_) burst_delay_ += 2 * dmi.get_read_latency();  // pipeline set-up
     burst_delay_ += dmi.get_read_latency();
@@ -113,8 +113,30 @@ void MemCtrl::TlmBackend::write_word(int, std::uint32_t addr, std::uint32_t data
   next_addr_ = addr + 1;
 }
 
+bool MemCtrl::TlmBackend::write_direct(int port) {
+  if (!tag_backdoor || !dmi.is_write_allowed() || m_.engine_.config().engine != Engine::kBatch) return false;
+  for (std::size_t i = 0; i < segs_.size(); ++i) {
+    const std::uint32_t end = i + 1 < segs_.size() ? segs_[i + 1].first : static_cast<std::uint32_t>(wdata_.size());
+    if (!dmi_covers(segs_[i].addr, end - segs_[i].first)) return false;
+  }
+  for (std::size_t i = 0; i < segs_.size(); ++i) {
+    const Seg& g = segs_[i];
+    const std::uint32_t end = i + 1 < segs_.size() ? segs_[i + 1].first : static_cast<std::uint32_t>(wdata_.size());
+    const unsigned n = end - g.first;
+    std::memcpy(dmi.get_dmi_ptr() + (std::uint64_t(g.addr) * 4 - dmi.get_start_address()), wdata_.data() + g.first, 4ull * n);
+    const SramTag tag{static_cast<std::uint8_t>(port), g.frame};
+    for (unsigned k = 0; k < n; ++k) tag_backdoor->set_tag(g.addr + k, tag);
+    // What Ssram::b_transport annotates for this segment (its per-word latency is its cycle).
+    burst_delay_ += dmi.get_write_latency() * static_cast<double>(SramArray::write_cycles(n, i > 0));
+  }
+  return true;
+}
+
 void MemCtrl::TlmBackend::burst_done(int port, bool is_read, std::uint64_t, std::uint32_t words) {
-  if (!is_read) {
+  if (!is_read && !segs_.empty() && write_direct(port)) {
+    segs_.clear();
+    wdata_.clear();
+  } else if (!is_read) {
     for (std::size_t i = 0; i < segs_.size(); ++i) {
       const Seg& g = segs_[i];
       const std::uint32_t end = i + 1 < segs_.size() ? segs_[i + 1].first : static_cast<std::uint32_t>(wdata_.size());

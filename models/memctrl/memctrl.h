@@ -41,6 +41,10 @@ class MemCtrl : public sc_core::sc_module {
   // safe because this module's own thread only ever waits between steps.
   void run_until(ps_t t);
   Controller& engine() { return engine_; }
+  // The batch engine writes its bursts straight into the SSRAM's storage through DMI and sets the
+  // shadow tags through this back door (the step engine sends TLM write transactions); the burst
+  // delay is the one the SSRAM would annotate. Without it both engines use b_transport.
+  void set_tag_backdoor(SramArray* sram) { backend_.tag_backdoor = sram; }
   std::uint64_t waits() const { return waits_; }
   std::uint64_t transactions() const { return backend_.transactions; }
   std::uint64_t bus_errors() const { return backend_.bus_errors; }
@@ -60,10 +64,17 @@ class MemCtrl : public sc_core::sc_module {
     std::uint64_t transactions = 0, bus_errors = 0, mismatches = 0;
     bool dmi_valid = false;
     tlm::tlm_dmi dmi;
+    SramArray* tag_backdoor = nullptr;
 
    private:
     bool transport(tlm::tlm_command cmd, std::uint32_t word_addr, std::uint32_t* data, unsigned n,
                    bool continues, SramTag tag);
+    bool dmi_covers(std::uint32_t word_addr, unsigned n) const {
+      const std::uint64_t b = std::uint64_t(word_addr) * 4;
+      return dmi_valid && b >= dmi.get_start_address() && b + 4ull * n - 1 <= dmi.get_end_address();
+    }
+    // The batch engine's write burst: DMI and the tag back door, when they cover it.
+    bool write_direct(int port);
     MemCtrl& m_;
     // The open write burst: its data, and its contiguous address/frame segments (index of each
     // one's first word in wdata_). Kept across bursts: no allocation per burst.

@@ -193,6 +193,7 @@ ContentionResult run_contention(const ContentionConfig& cfg) {
   cc.clk = tr.sram;
   cc.policy = cfg.policy;
   cc.read_stop = cfg.read_stop;
+  cc.engine = cfg.engine;
   cc.max_burst = cfg.max_burst;
   cc.fp_length = cfg.fp_length;
   cc.write_threshold = cfg.write_threshold;

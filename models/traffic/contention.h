@@ -17,6 +17,7 @@ namespace stereovp::mem {
 struct ContentionConfig {
   Policy policy = Policy::kSelfInitiating;
   ReadStop read_stop = ReadStop::kLookahead;
+  Engine engine = Engine::kStep;       // the controller implementation (same results)
   double sram_mhz = 50.0, cam_mhz = 96.0, pu_mhz = 10.0, vga_mhz = 25.175;
   unsigned fifo_depth = 32;
   unsigned frames = 2;                 // camera frames simulated (PU and VGA run throughout)

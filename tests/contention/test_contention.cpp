@@ -80,3 +80,38 @@ TEST(Contention, BadOptionsAreInputErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// The contention tables of docs/contention.md must not depend on the controller's engine: every
+// figure of the study (but the wall time) equal for step and batch, clean and lossy, per policy.
+TEST(Contention, BatchEngineGivesTheStepEnginesFigures) {
+  struct Point { Policy policy; double mhz; unsigned depth, burst; ReadStop stop; };
+  const Point points[] = {{Policy::kSelfInitiating, 50.0, 32, 0, ReadStop::kLookahead},
+                          {Policy::kSelfInitiating, 40.0, 32, 0, ReadStop::kLookahead},
+                          {Policy::kSelfInitiating, 20.0, 16, 0, ReadStop::kFull},
+                          {Policy::kRequest, 50.0, 32, 4, ReadStop::kLookahead},
+                          {Policy::kFixedPriority, 43.0, 16, 0, ReadStop::kLookahead}};
+  std::uint64_t lost = 0;
+  for (const Point& pt : points) {
+    ContentionConfig c;
+    c.frames = 1;
+    c.policy = pt.policy;
+    c.sram_mhz = pt.mhz;
+    c.fifo_depth = pt.depth;
+    c.max_burst = pt.burst;
+    c.read_stop = pt.stop;
+    nlohmann::json figures[2];
+    for (Engine e : {Engine::kStep, Engine::kBatch}) {
+      c.engine = e;
+      nlohmann::json j = run_contention(c).to_json();
+      j.erase("wall_s");
+      figures[e == Engine::kBatch] = j;
+      if (e == Engine::kStep) lost += j["words_lost"].get<std::uint64_t>();
+    }
+    EXPECT_EQ(figures[1].dump(1), figures[0].dump(1)) << to_string(pt.policy) << " at " << pt.mhz << " MHz";
+  }
+  EXPECT_GT(lost, 1000u);  // the lossy points lose words
+}
+
+}  // namespace
