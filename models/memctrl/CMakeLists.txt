@@ -1,7 +1,7 @@
 # Multi-port memory controller.
 #   stereovp_memctrl      plain C++ (no SystemC): configuration, fast burst engine, cycle-stepped reference
 #   stereovp_memctrl_tlm  the SystemC/TLM-2.0 wrapper (MemCtrl) with its initiator socket
-add_library(stereovp_memctrl STATIC config.cpp engine.cpp batch.cpp reference.cpp)
+add_library(stereovp_memctrl STATIC config.cpp engine.cpp reference.cpp)
 target_include_directories(stereovp_memctrl PUBLIC ${PROJECT_SOURCE_DIR}/models)
 target_link_libraries(stereovp_memctrl PUBLIC stereovp_fifo nlohmann_json::nlohmann_json)
 target_compile_options(stereovp_memctrl PRIVATE ${STEREOVP_WARNINGS})

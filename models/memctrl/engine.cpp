@@ -36,7 +36,6 @@ void Controller::enable_port(int p, const AddrGenConfig& geometry) {
   g.enable = true;
   cfg_.ports.at(static_cast<std::size_t>(p)) = g;
   gen_[p].restart(g);
-  ++epoch_;
 }
 
 std::uint64_t Controller::max_words(int p) const {
@@ -230,7 +229,6 @@ Controller::Step Controller::step(std::uint64_t limit) {
   return cfg_.engine == Engine::kBatch ? decide<true>(limit) : decide<false>(limit);
 }
 
-// One decision of either engine: they differ only in how has_work and earliest_work are answered.
 template <bool kBatch>
 Controller::Step Controller::decide(std::uint64_t limit) {
   Step s;
@@ -239,7 +237,7 @@ Controller::Step Controller::decide(std::uint64_t limit) {
   if (cfg_.policy == Policy::kSelfInitiating) {
     const std::size_t N = cfg_.visit_order.size();
     const int p = cfg_.visit_order[pos_];
-    if (kBatch ? batch_has_work(p, c) : has_work(p, c)) {
+    if (has_work(p, c)) {
       std::uint64_t next = 0;
       s.burst = true;
       s.rec = serve<kBatch>(p, c, &next);
@@ -257,8 +255,7 @@ Controller::Step Controller::decide(std::uint64_t limit) {
         const int q = cfg_.visit_order[j];
         const std::uint64_t first_visit = c + k;
         if (first_visit >= limit || first_visit >= best) break;
-        const std::uint64_t lim = std::min(best, limit);
-        const std::uint64_t w = kBatch ? batch_earliest_work(q, first_visit, lim) : earliest_work(q, first_visit, lim);
+        const std::uint64_t w = earliest_work(q, first_visit, std::min(best, limit));
         if (w == kNever) continue;
         const std::uint64_t v = first_visit + ((w - first_visit) + N - 1) / N * N;
         if (v < best && v < limit) {
@@ -277,7 +274,7 @@ Controller::Step Controller::decide(std::uint64_t limit) {
     }
   } else {
     for (int p : cfg_.priority) {
-      if (kBatch ? batch_has_work(p, c) : has_work(p, c)) {
+      if (has_work(p, c)) {
         std::uint64_t next = 0;
         s.burst = true;
         s.rec = serve<kBatch>(p, c, &next);
@@ -288,8 +285,7 @@ Controller::Step Controller::decide(std::uint64_t limit) {
     }
     std::uint64_t best = kNever;
     for (int p : cfg_.priority) {
-      const std::uint64_t lim = std::min(best, limit);
-      const std::uint64_t w = kBatch ? batch_earliest_work(p, c + 1, lim) : earliest_work(p, c + 1, lim);
+      const std::uint64_t w = earliest_work(p, c + 1, std::min(best, limit));
       if (w != kNever && w < best) best = w;
     }
     cycle_ = best == kNever || best >= limit ? std::max(limit, c + 1) : best;

@@ -81,19 +81,10 @@ class Controller {
   // and restarts the port's address generator at a frame start; disabling stops serving the port
   // (its FIFO fills or drains on the other side's schedule). InputError on a bad geometry.
   void enable_port(int p, const AddrGenConfig& geometry);
-  void disable_port(int p) {
-    cfg_.ports.at(static_cast<std::size_t>(p)).enable = false;
-    ++epoch_;
-  }
-  void set_policy(Policy policy) {
-    cfg_.policy = policy;
-    ++epoch_;
-  }
+  void disable_port(int p) { cfg_.ports.at(static_cast<std::size_t>(p)).enable = false; }
+  void set_policy(Policy policy) { cfg_.policy = policy; }
 
-  void set_hooks(int port, PortHooks hooks) {
-    hooks_.at(static_cast<std::size_t>(port)) = std::move(hooks);
-    ++epoch_;
-  }
+  void set_hooks(int port, PortHooks hooks) { hooks_.at(static_cast<std::size_t>(port)) = std::move(hooks); }
 
   std::uint64_t cycle() const { return cycle_; }
   const CtrlConfig& config() const { return cfg_; }
@@ -115,21 +106,9 @@ class Controller {
   std::uint64_t max_words(int p) const;
   void account(const BurstRecord& r);
 
-  // The batch engine (batch.cpp): the same decisions as step(), with each port's earliest work
-  // remembered. While a port is not served its condition can only become true and stay true (the
-  // other side's accepted accesses only grow), so the first cycle at which it holds, once found,
-  // answers every later has_work/earliest_work of that port until it is served or reconfigured.
-  struct WorkMemo {
-    std::uint64_t epoch = ~std::uint64_t(0), bursts = 0;  // valid while both are unchanged
-    std::uint64_t from = 0;  // the query it was computed for (later queries ask from >= this)
-    std::uint64_t at = 0;    // first cycle >= from at which the port has work
-  };
+  // One decision of either engine (CtrlConfig::engine): they differ only in their bursts' FIFO
+  // calls (serve<true>: docs/timing-model.md, "Engines").
   template <bool kBatch> Step decide(std::uint64_t limit);
-  const WorkMemo* valid_memo(int p, std::uint64_t from) const;
-  bool batch_has_work(int p, std::uint64_t c);
-  std::uint64_t batch_earliest_work(int p, std::uint64_t from, std::uint64_t limit);
-  std::array<WorkMemo, kPorts> memo_{};
-  std::uint64_t epoch_ = 0;  // reconfigurations (enable, disable, policy, hooks): memos expire
 
   CtrlConfig cfg_;
   EdgeCalc clk_;  // cfg_.clk (never reconfigured)

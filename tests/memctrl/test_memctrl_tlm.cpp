@@ -1,7 +1,8 @@
 // The SystemC/TLM wrapper: MemCtrl bound to the SSRAM target runs the same bursts as the plain
 // engine, with one wait() per engine step (never per word), the SSRAM's annotated delay equal to
 // the engine's cycle count for every burst, shadow tags written, and the same SRAM contents —
-// through DMI reads and through one-word read transactions.
+// through DMI reads and through one-word read transactions; and the batch engine, writing its
+// bursts through DMI and the tag back door, with the same bursts, timing, words and tags.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -57,14 +58,22 @@ struct Traffic {
   }
 };
 
+CtrlConfig batch_config(CtrlConfig c) {
+  c.engine = Engine::kBatch;
+  return c;
+}
+
 struct Top : sc_module {
-  Traffic t_dmi, t_tlm;
-  Ssram sram_dmi{"sram_dmi", 50.0, true}, sram_tlm{"sram_tlm", 50.0, true};
+  Traffic t_dmi, t_tlm, t_batch;
+  Ssram sram_dmi{"sram_dmi", 50.0, true}, sram_tlm{"sram_tlm", 50.0, true}, sram_batch{"sram_batch", 50.0, true};
   MemCtrl ctrl_dmi{"ctrl_dmi", t_dmi.cfg, t_dmi.ptr, true}, ctrl_tlm{"ctrl_tlm", t_tlm.cfg, t_tlm.ptr, false};
+  MemCtrl ctrl_batch{"ctrl_batch", batch_config(t_batch.cfg), t_batch.ptr, true};
   explicit Top(sc_module_name n) : sc_module(n) {
     ctrl_dmi.socket.bind(sram_dmi.socket);
     ctrl_tlm.socket.bind(sram_tlm.socket);
-    for (MemCtrl* c : {&ctrl_dmi, &ctrl_tlm}) {
+    ctrl_batch.socket.bind(sram_batch.socket);
+    ctrl_batch.set_tag_backdoor(&sram_batch.array());
+    for (MemCtrl* c : {&ctrl_dmi, &ctrl_tlm, &ctrl_batch}) {
       c->set_end_cycle(kCycles);
       c->engine().record_bursts = true;
     }
@@ -81,7 +90,7 @@ TEST(MemctrlTlm, SameBurstsAsThePlainEngineOneWaitPerStep) {
 
   Top top("top");
   sc_start();
-  for (MemCtrl* c : {&top.ctrl_dmi, &top.ctrl_tlm}) {
+  for (MemCtrl* c : {&top.ctrl_dmi, &top.ctrl_tlm, &top.ctrl_batch}) {
     SCOPED_TRACE(c->name());
     const Controller& e = c->engine();
     ASSERT_EQ(e.bursts.size(), ref.bursts.size());
@@ -92,10 +101,16 @@ TEST(MemctrlTlm, SameBurstsAsThePlainEngineOneWaitPerStep) {
     EXPECT_EQ(c->timing_mismatches(), 0u);
   }
   EXPECT_EQ(sc_time_stamp(), sc_time(static_cast<double>(top.t_dmi.cfg.clk.edge(ref.cycle())), SC_PS));
-  // Without DMI every read word is a transaction; with DMI only the write segments are.
+  // Without DMI every read word is a transaction; with DMI only the write segments are; the batch
+  // engine's writes go through DMI after its first transaction.
   EXPECT_GT(top.ctrl_tlm.transactions(), top.ctrl_dmi.transactions());
-  for (Ssram* s : {&top.sram_dmi, &top.sram_tlm})
-    for (std::uint32_t a = 0; a < SramArray::kWords; ++a) ASSERT_EQ(s->array().word(a), mem.word(a)) << a;
+  EXPECT_LE(top.ctrl_batch.transactions(), 4u);
+  for (Ssram* s : {&top.sram_dmi, &top.sram_tlm, &top.sram_batch})
+    for (std::uint32_t a = 0; a < SramArray::kWords; ++a) {
+      if (s->array().word(a) != mem.word(a)) FAIL() << s->name() << " word " << a;
+      const SramTag x = s->array().tag(a), y = top.sram_tlm.array().tag(a);
+      if (x.port != y.port || x.frame != y.frame) FAIL() << s->name() << " tag " << a;
+    }
   // Shadow tags: the left camera's words carry port 0, the right camera's port 1.
   EXPECT_EQ(top.sram_tlm.array().tag(0).port, 0);
   EXPECT_EQ(top.sram_tlm.array().tag(76800).port, 1);
