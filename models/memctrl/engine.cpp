@@ -26,6 +26,7 @@ Controller::Controller(const CtrlConfig& cfg, const std::array<AsyncFifo*, kPort
   }
   if (!mem_) throw std::logic_error("memctrl: no memory backend");
   cfg_.validate(depth_);
+  batch_ = cfg_.engine == Engine::kBatch;
   for (int p = 0; p < kPorts; ++p) gen_[p] = AddrGen(cfg_.ports[p]);
 }
 
@@ -225,10 +226,6 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
   return r;
 }
 
-Controller::Step Controller::step(std::uint64_t limit) {
-  return cfg_.engine == Engine::kBatch ? decide<true>(limit) : decide<false>(limit);
-}
-
 template <bool kBatch>
 Controller::Step Controller::decide(std::uint64_t limit) {
   Step s;
@@ -293,6 +290,9 @@ Controller::Step Controller::decide(std::uint64_t limit) {
   s.next_cycle = cycle_;
   return s;
 }
+
+template Controller::Step Controller::decide<false>(std::uint64_t);
+template Controller::Step Controller::decide<true>(std::uint64_t);
 
 void Controller::run(std::uint64_t limit) {
   while (cycle_ < limit) step(limit);

@@ -73,7 +73,7 @@ class Controller {
     std::uint64_t next_cycle = 0;  // the next decision cycle
   };
   // Decide at cycle() and advance; never beyond cycle_limit (an idle jump stops there).
-  Step step(std::uint64_t cycle_limit);
+  Step step(std::uint64_t cycle_limit) { return batch_ ? decide<true>(cycle_limit) : decide<false>(cycle_limit); }
   // Run until the decision cycle reaches cycle_limit. Records bursts if record_bursts.
   void run(std::uint64_t cycle_limit);
 
@@ -118,6 +118,7 @@ class Controller {
   std::array<PortHooks, kPorts> hooks_{};
   std::array<PortStats, kPorts> stats_{};
   unsigned depth_ = 32;
+  bool batch_ = false;  // cfg_.engine == Engine::kBatch (asked at every step)
   std::uint64_t cycle_ = 0, busy_ = 0, decisions_ = 0;
   std::size_t pos_ = 0;  // self-initiating: index into visit_order of the port checked at cycle_
 };

@@ -114,7 +114,7 @@ void MemCtrl::TlmBackend::write_word(int, std::uint32_t addr, std::uint32_t data
 }
 
 bool MemCtrl::TlmBackend::write_direct(int port) {
-  if (!tag_backdoor || !dmi.is_write_allowed() || m_.engine_.config().engine != Engine::kBatch) return false;
+  if (!dmi.is_write_allowed()) return false;
   for (std::size_t i = 0; i < segs_.size(); ++i) {
     const std::uint32_t end = i + 1 < segs_.size() ? segs_[i + 1].first : static_cast<std::uint32_t>(wdata_.size());
     if (!dmi_covers(segs_[i].addr, end - segs_[i].first)) return false;
@@ -133,7 +133,7 @@ bool MemCtrl::TlmBackend::write_direct(int port) {
 }
 
 void MemCtrl::TlmBackend::burst_done(int port, bool is_read, std::uint64_t, std::uint32_t words) {
-  if (!is_read && !segs_.empty() && write_direct(port)) {
+  if (!is_read && tag_backdoor && !segs_.empty() && write_direct(port)) {
     segs_.clear();
     wdata_.clear();
   } else if (!is_read) {

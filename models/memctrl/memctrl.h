@@ -43,8 +43,11 @@ class MemCtrl : public sc_core::sc_module {
   Controller& engine() { return engine_; }
   // The batch engine writes its bursts straight into the SSRAM's storage through DMI and sets the
   // shadow tags through this back door (the step engine sends TLM write transactions); the burst
-  // delay is the one the SSRAM would annotate. Without it both engines use b_transport.
-  void set_tag_backdoor(SramArray* sram) { backend_.tag_backdoor = sram; }
+  // delay is the one the SSRAM would annotate. Without it, and always for the step engine (which
+  // keeps it null), write bursts are TLM transactions.
+  void set_tag_backdoor(SramArray* sram) {
+    backend_.tag_backdoor = engine_.config().engine == Engine::kBatch ? sram : nullptr;
+  }
   std::uint64_t waits() const { return waits_; }
   std::uint64_t transactions() const { return backend_.transactions; }
   std::uint64_t bus_errors() const { return backend_.bus_errors; }
