@@ -49,3 +49,19 @@ stereovp_add_test(test_memctrl_rtl
   TIMEOUT 900)
 # verilated.h trips -Wextra (unused parameter); our own code keeps the warnings.
 target_compile_options(test_memctrl_rtl PRIVATE -Wno-unused-parameter)
+
+# The controller's RTL register block on its bus (class Vmemctrl_regs, ASIZE 5).
+add_library(stereovp_rtl_memctrl_regs STATIC)
+verilate(stereovp_rtl_memctrl_regs
+  SOURCES ${PROJECT_SOURCE_DIR}/rtl/memctrl/memctrl_regs.v
+  TOP_MODULE memctrl_regs
+  PREFIX Vmemctrl_regs
+  DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/Vmemctrl_regs
+  VERILATOR_ARGS -O3 -Wall -GASIZE=5
+  OPT_FAST -O1)
+target_link_libraries(stereovp_rtl_memctrl_regs PUBLIC Threads::Threads)
+stereovp_add_test(test_memctrl_regs_rtl
+  SOURCES test_memctrl_regs_rtl.cpp
+  LIBS stereovp_rtl_memctrl_regs
+  LABELS rtl memctrl)
+target_compile_options(test_memctrl_regs_rtl PRIVATE -Wno-unused-parameter)
