@@ -86,9 +86,6 @@ void put_bits(W& w, unsigned lsb, unsigned width, std::uint32_t v) {
     else w[bit / 32] &= ~m;
   }
 }
-template <class W>
-std::uint32_t get_word(const W& w, unsigned i) { return w[i]; }
-
 std::uint32_t pack_order(const std::vector<int>& v) {
   std::uint32_t x = 0;
   for (std::size_t i = 0; i < v.size(); ++i) x |= static_cast<std::uint32_t>(v[i]) << (3 * i);
@@ -103,155 +100,192 @@ struct RtlResult {
 
 // The RTL run: every rising edge of every clock in time order, as RefController::run steps them.
 template <class Top>
-void run_rtl(const MemctrlCase& c, std::array<std::unique_ptr<Rec>, kPorts>& sched, SsramPins& ssram, RtlResult& out) {
-  auto ctx = std::make_unique<VerilatedContext>();
-  auto top = std::make_unique<Top>(ctx.get());
-  const CtrlConfig& cfg = c.cfg;
-  top->cfg_policy = static_cast<std::uint8_t>(cfg.policy);
-  top->cfg_visit_order = pack_order(cfg.visit_order);
-  top->cfg_visit_len = static_cast<std::uint8_t>(cfg.visit_order.size());
-  top->cfg_priority = pack_order(cfg.priority);
-  top->cfg_priority_len = static_cast<std::uint8_t>(cfg.priority.size());
-  top->cfg_write_threshold = cfg.write_threshold;
-  top->cfg_read_threshold = cfg.read_threshold;
-  top->cfg_max_burst = cfg.max_burst;
-  top->cfg_fp_length = cfg.fp_length;
-  std::uint8_t en = 0;
-  for (int p = 0; p < kPorts; ++p) {
-    const AddrGenConfig& a = cfg.ports[p];
-    if (c.bound[p] && a.enable) en |= 1u << p;
-    put_bits(top->cfg_base, 19 * p, 19, a.base);
-    put_bits(top->cfg_words_per_line, 19 * p, 19, a.words_per_line);
-    put_bits(top->cfg_line_stride, 19 * p, 19, a.line_stride);
-    put_bits(top->cfg_lines_per_frame, 19 * p, 19, a.lines_per_frame);
+class RtlHarness {
+ public:
+  RtlHarness(const MemctrlCase& c, std::array<std::unique_ptr<Rec>, kPorts>& sched, SsramPins& ssram, RtlResult& out)
+      : c_(c), sched_(sched), ssram_(ssram), out_(out), top_(std::make_unique<Top>(&ctx_)),
+        xclk_{&top_->ext_clk0, &top_->ext_clk1, &top_->ext_clk2, &top_->ext_clk3,
+              &top_->ext_clk4, &top_->ext_clk5, &top_->ext_clk6, &top_->ext_clk7} {
+    configure();
+    reset();
+    for (int p = 0; p < kPorts; ++p) ext_next_[p] = c.bound[p] ? sched_[p]->next_request(0) : kNever;
   }
-  top->cfg_enable = en;
-  std::uint8_t* const xclk[kPorts] = {&top->ext_clk0, &top->ext_clk1, &top->ext_clk2, &top->ext_clk3,
-                                      &top->ext_clk4, &top->ext_clk5, &top->ext_clk6, &top->ext_clk7};
+  ~RtlHarness() { top_->final(); }
+
+  void run() {
+    while (instant()) {
+    }
+  }
+
+ private:
+  void configure() {
+    const CtrlConfig& cfg = c_.cfg;
+    top_->cfg_policy = static_cast<std::uint8_t>(cfg.policy);
+    top_->cfg_visit_order = pack_order(cfg.visit_order);
+    top_->cfg_visit_len = static_cast<std::uint8_t>(cfg.visit_order.size());
+    top_->cfg_priority = pack_order(cfg.priority);
+    top_->cfg_priority_len = static_cast<std::uint8_t>(cfg.priority.size());
+    top_->cfg_write_threshold = cfg.write_threshold;
+    top_->cfg_read_threshold = cfg.read_threshold;
+    top_->cfg_max_burst = cfg.max_burst;
+    top_->cfg_fp_length = cfg.fp_length;
+    std::uint8_t en = 0;
+    for (int p = 0; p < kPorts; ++p) {
+      const AddrGenConfig& a = cfg.ports[p];
+      if (c_.bound[p] && a.enable) en |= 1u << p;
+      put_bits(top_->cfg_base, 19 * p, 19, a.base);
+      put_bits(top_->cfg_words_per_line, 19 * p, 19, a.words_per_line);
+      put_bits(top_->cfg_line_stride, 19 * p, 19, a.line_stride);
+      put_bits(top_->cfg_lines_per_frame, 19 * p, 19, a.lines_per_frame);
+    }
+    top_->cfg_enable = en;
+  }
   // FIFOs: a real falling edge of their asynchronous reset; the controller's synchronous reset is
   // sampled at its edge 0, so its first decision is made in cycle 0 as the reference's.
-  top->clk = 0;
-  for (auto* x : xclk) *x = 0;
-  top->rst_n = 0;
-  top->fifo_rst_n = 1;
-  top->eval();
-  top->fifo_rst_n = 0;
-  top->eval();
-  top->fifo_rst_n = 1;
-  top->eval();
+  void reset() {
+    top_->clk = 0;
+    for (auto* x : xclk_) *x = 0;
+    top_->rst_n = 0;
+    top_->fifo_rst_n = 1;
+    top_->eval();
+    top_->fifo_rst_n = 0;
+    top_->eval();
+    top_->fifo_rst_n = 1;
+    top_->eval();
+  }
 
-  std::array<std::uint64_t, kPorts> ext_edge{}, ext_next{}, ext_seq{};
-  for (int p = 0; p < kPorts; ++p) ext_next[p] = c.bound[p] ? sched[p]->next_request(0) : kNever;
-  std::uint64_t cyc = 0;
-  bool open = false;
-  BurstRecord rec;
-  for (;;) {
-    ps_t t = cfg.clk.edge(cyc);
+  // One instant with a rising edge of one or more clocks; false once the reference would stop.
+  bool instant() {
+    ps_t t = c_.cfg.clk.edge(cyc_);
     for (int p = 0; p < kPorts; ++p)
-      if (c.bound[p]) t = std::min(t, c.clk[p].edge(ext_edge[p]));
-    const bool cedge = cfg.clk.edge(cyc) == t;
-    std::array<bool, kPorts> eedge{}, ereq{};
-    std::uint8_t inc = 0;
-    for (int p = 0; p < kPorts; ++p) {
-      if (!c.bound[p]) continue;
-      eedge[p] = c.clk[p].edge(ext_edge[p]) == t;
-      ereq[p] = eedge[p] && ext_next[p] == ext_edge[p];
-      if (ereq[p]) inc |= 1u << p;
-      if (p < 4) put_bits(top->ext_wdata, 32 * p, 32, ereq[p] ? sched[p]->data(ext_seq[p]) : 0);
-    }
-    top->ext_inc = inc;
-    top->eval();
-    // Before the edge: what the producers, consumers, the SSRAM and the FIFOs sample.
-    std::array<bool, kPorts> accepted{};
-    std::array<std::uint32_t, kPorts> word{};
-    for (int p = 0; p < kPorts; ++p) {
-      if (!ereq[p]) continue;
-      if (p < 4) {
-        accepted[p] = !((top->ext_wfull >> p) & 1u);
-        word[p] = sched[p]->data(ext_seq[p]);
-      } else {
-        accepted[p] = !((top->ext_rempty >> (p - 4)) & 1u);
-        word[p] = accepted[p] ? get_word(top->ext_rdata, static_cast<unsigned>(p - 4)) : 0;
-      }
-    }
+      if (c_.bound[p]) t = std::min(t, c_.clk[p].edge(ext_edge_[p]));
+    const bool cedge = c_.cfg.clk.edge(cyc_) == t;
+    drive_external(t);
+    top_->eval();
+    sample_external();
     SsramPinsIn pins;
     int acc_port = -1;
-    if (cedge) {
-      pins.a = top->sram_a;
-      pins.dq = top->sram_dq_o;
-      pins.dq_driven = top->sram_dq_oe;
-      pins.be_n = top->sram_be_n;
-      pins.adsc_n = top->sram_adsc_n;
-      pins.adsp_n = top->sram_adsp_n;
-      pins.adv_n = top->sram_adv_n;
-      pins.oe_n = top->sram_oe_n;
-      pins.we_n = top->sram_we_n;
-      pins.gw_n = top->sram_gw_n;
-      pins.ce1_n = top->sram_ce1_n;
-      pins.ce2 = top->sram_ce2;
-      pins.ce3_n = top->sram_ce3_n;
-      acc_port = top->st_acc ? top->st_acc_port : -1;
-      if (top->ctl_winc) {
-        if (!ssram.drives(top->sram_oe_n)) ++out.undriven_captures;
-        if (top->ctl_winc & top->ctl_wfull) ++rec.late;
-      }
-    }
-    if (cedge) top->clk = 1;
+    if (cedge) sample_controller(pins, acc_port);
+    if (cedge) top_->clk = 1;
     for (int p = 0; p < kPorts; ++p)
-      if (eedge[p]) *xclk[p] = 1;
-    top->eval();
-    top->clk = 0;
-    for (auto* x : xclk) *x = 0;
-    if (cedge) top->rst_n = 1;
-    top->eval();
+      if (eedge_[p]) *xclk_[p] = 1;
+    top_->eval();
+    top_->clk = 0;
+    for (auto* x : xclk_) *x = 0;
+    if (cedge) top_->rst_n = 1;
+    top_->eval();
     // The pins are defined from the controller's reset edge (edge 0) on: the SSRAM's first edge
     // is edge 1.
-    if (cedge && cyc > 0) {
-      const SsramPins::Access a = ssram.edge(pins);
-      const bool access = a.kind == SsramPins::Access::kRead || a.kind == SsramPins::Access::kWrite;
-      if (access != (acc_port >= 0)) ++out.pin_mismatches;
-      if (access) {
-        out.mem.push_back({cyc - 1, acc_port, a.addr, a.data, a.kind == SsramPins::Access::kWrite});
-        if (open) ++rec.words;
-      }
-      top->sram_dq_i = ssram.drives(top->sram_oe_n) ? ssram.dq() : 0u;
-      top->eval();
-    }
-    if (cedge) {
-      // The state of cycle cyc.
-      if (top->st_burst_end && open) {
-        out.bursts.push_back(rec);
-        open = false;
-      }
-      if (top->st_burst_first) {
-        rec = BurstRecord{};
-        rec.port = top->st_port;
-        rec.start_cycle = cyc;
-        open = true;
-      }
-    }
-    // The producers' and consumers' outcomes (RefController::external_outcome).
+    if (cedge && cyc_ > 0) ssram_edge(pins, acc_port);
+    if (cedge) track_bursts();
+    external_outcomes();
+    if (!cedge) return true;
+    ++cyc_;
+    // The reference stops at its first decision cycle >= the limit, before that cycle's edge.
+    return !(cyc_ - 1 >= c_.cycles && top_->st_decide);
+  }
+
+  void drive_external(ps_t t) {
+    std::uint8_t inc = 0;
     for (int p = 0; p < kPorts; ++p) {
-      if (!eedge[p]) continue;
-      const std::uint64_t k = ext_edge[p]++;
-      if (!ereq[p]) continue;
-      Rec& s = *sched[p];
-      if (accepted[p] || !s.hold()) {
-        s.outcome(ext_seq[p], k, accepted[p], accepted[p] ? word[p] : 0);
-        ++ext_seq[p];
-        ext_next[p] = s.next_request(k + 1);
-      } else {
-        ext_next[p] = k + 1;  // a holding side retries at its next edge
-      }
+      eedge_[p] = ereq_[p] = false;
+      if (!c_.bound[p]) continue;
+      eedge_[p] = c_.clk[p].edge(ext_edge_[p]) == t;
+      ereq_[p] = eedge_[p] && ext_next_[p] == ext_edge_[p];
+      if (ereq_[p]) inc |= 1u << p;
+      if (p < 4) put_bits(top_->ext_wdata, 32 * p, 32, ereq_[p] ? sched_[p]->data(ext_seq_[p]) : 0);
     }
-    if (cedge) {
-      ++cyc;
-      // The reference stops at its first decision cycle >= the limit, before that cycle's edge.
-      if (cyc - 1 >= c.cycles && top->st_decide) break;
+    top_->ext_inc = inc;
+  }
+  // Before the edge: what the producers and consumers see.
+  void sample_external() {
+    for (int p = 0; p < kPorts; ++p) {
+      if (!ereq_[p]) continue;
+      if (p < 4) {
+        accepted_[p] = !((top_->ext_wfull >> p) & 1u);
+        word_[p] = sched_[p]->data(ext_seq_[p]);
+      } else {
+        accepted_[p] = !((top_->ext_rempty >> (p - 4)) & 1u);
+        word_[p] = accepted_[p] ? top_->ext_rdata[static_cast<unsigned>(p - 4)] : 0;
+      }
     }
   }
-  top->final();
-}
+  // Before the edge: the SSRAM's pins, the FIFO writes of read words.
+  void sample_controller(SsramPinsIn& pins, int& acc_port) {
+    pins.a = top_->sram_a;
+    pins.dq = top_->sram_dq_o;
+    pins.dq_driven = top_->sram_dq_oe;
+    pins.be_n = top_->sram_be_n;
+    pins.adsc_n = top_->sram_adsc_n;
+    pins.adsp_n = top_->sram_adsp_n;
+    pins.adv_n = top_->sram_adv_n;
+    pins.oe_n = top_->sram_oe_n;
+    pins.we_n = top_->sram_we_n;
+    pins.gw_n = top_->sram_gw_n;
+    pins.ce1_n = top_->sram_ce1_n;
+    pins.ce2 = top_->sram_ce2;
+    pins.ce3_n = top_->sram_ce3_n;
+    acc_port = top_->st_acc ? top_->st_acc_port : -1;
+    if (top_->ctl_winc) {
+      if (!ssram_.drives(top_->sram_oe_n)) ++out_.undriven_captures;
+      if (top_->ctl_winc & top_->ctl_wfull) ++rec_.late;
+    }
+  }
+  void ssram_edge(const SsramPinsIn& pins, int acc_port) {
+    const SsramPins::Access a = ssram_.edge(pins);
+    const bool access = a.kind == SsramPins::Access::kRead || a.kind == SsramPins::Access::kWrite;
+    if (access != (acc_port >= 0)) ++out_.pin_mismatches;
+    if (access) {
+      out_.mem.push_back({cyc_ - 1, acc_port, a.addr, a.data, a.kind == SsramPins::Access::kWrite});
+      if (open_) ++rec_.words;
+    }
+    top_->sram_dq_i = ssram_.drives(top_->sram_oe_n) ? ssram_.dq() : 0u;
+    top_->eval();
+  }
+  // The state of cycle cyc_: a burst's IDLE closes its record, its first cycle opens one.
+  void track_bursts() {
+    if (top_->st_burst_end && open_) {
+      out_.bursts.push_back(rec_);
+      open_ = false;
+    }
+    if (top_->st_burst_first) {
+      rec_ = BurstRecord{};
+      rec_.port = top_->st_port;
+      rec_.start_cycle = cyc_;
+      open_ = true;
+    }
+  }
+  // The producers' and consumers' outcomes (RefController::external_outcome).
+  void external_outcomes() {
+    for (int p = 0; p < kPorts; ++p) {
+      if (!eedge_[p]) continue;
+      const std::uint64_t k = ext_edge_[p]++;
+      if (!ereq_[p]) continue;
+      Rec& s = *sched_[p];
+      if (accepted_[p] || !s.hold()) {
+        s.outcome(ext_seq_[p], k, accepted_[p], accepted_[p] ? word_[p] : 0);
+        ++ext_seq_[p];
+        ext_next_[p] = s.next_request(k + 1);
+      } else {
+        ext_next_[p] = k + 1;  // a holding side retries at its next edge
+      }
+    }
+  }
+
+  const MemctrlCase& c_;
+  std::array<std::unique_ptr<Rec>, kPorts>& sched_;
+  SsramPins& ssram_;
+  RtlResult& out_;
+  VerilatedContext ctx_;
+  std::unique_ptr<Top> top_;
+  std::array<std::uint8_t*, kPorts> xclk_;
+  std::array<std::uint64_t, kPorts> ext_edge_{}, ext_next_{}, ext_seq_{};
+  std::array<bool, kPorts> eedge_{}, ereq_{}, accepted_{};
+  std::array<std::uint32_t, kPorts> word_{};
+  std::uint64_t cyc_ = 0;
+  bool open_ = false;
+  BurstRecord rec_;
+};
 
 struct Coverage {
   std::uint64_t cases = 0, bursts = 0, words = 0, late = 0, lost = 0, stalls = 0;
@@ -276,7 +310,7 @@ void run_case(const MemctrlCase& c, Coverage& cov) {
 
   SsramPins ssram(rtl_mem);
   RtlResult rtl;
-  run_rtl<Top>(c, tsched, ssram, rtl);
+  RtlHarness<Top>(c, tsched, ssram, rtl).run();
 
   EXPECT_EQ(rtl.undriven_captures, 0u) << "the FIFO took a word the SSRAM did not drive";
   EXPECT_EQ(rtl.pin_mismatches, 0u) << "SSRAM accesses and the controller's access strobe disagree";
@@ -327,7 +361,9 @@ void run_case(const MemctrlCase& c, Coverage& cov) {
   }
   cov.lost += lost;
   ++(lost ? cov.lossy_cases : cov.clean_cases);
-  if (c.clean) EXPECT_EQ(lost, 0u) << "a clean case lost words";
+  if (c.clean) {
+    EXPECT_EQ(lost, 0u) << "a clean case lost words";
+  }
 }
 
 template <class Top>
