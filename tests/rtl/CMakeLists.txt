@@ -65,3 +65,9 @@ stereovp_add_test(test_memctrl_regs_rtl
   LIBS stereovp_rtl_memctrl_regs
   LABELS rtl memctrl)
 target_compile_options(test_memctrl_regs_rtl PRIVATE -Wno-unused-parameter)
+
+# The pin-level SSRAM model the controller harness (and the whole-board run) drive.
+stereovp_add_test(test_memctrl_ssram
+  SOURCES test_memctrl_ssram.cpp
+  LIBS stereovp_sram_pins
+  LABELS rtl memctrl sram)
