@@ -11,6 +11,7 @@
 
 #include "fifo/clock.h"
 #include "memctrl/config.h"
+#include "recording_schedule.h"
 #include "traffic/line_schedule.h"
 
 namespace stereovp::mem::rtltest {
@@ -24,19 +25,6 @@ struct MemctrlCase {
   std::array<LinePattern, kPorts> pat{};
   std::uint64_t cycles = 0;
 };
-
-inline LinePattern memctrl_pattern(std::mt19937_64& g) {
-  LinePattern p;
-  p.words_per_line = 1 + g() % 40;
-  p.word_spacing = 1 + g() % 6;
-  p.line_offset = g() % 10;
-  p.line_period = p.line_offset + (p.words_per_line - 1) * p.word_spacing + 1 + g() % 120;
-  p.lines_per_frame = 1 + g() % 10;
-  p.frame_period = p.lines_per_frame * p.line_period + g() % 600;
-  p.frames = 1 + g() % 1000;
-  p.start = g() % 2000;
-  return p;
-}
 
 // Case `index` of a build with 2**asize-word FIFOs and read stop `stop`.
 inline MemctrlCase memctrl_case(std::uint64_t index, unsigned asize, ReadStop stop) {
@@ -57,7 +45,7 @@ inline MemctrlCase memctrl_case(std::uint64_t index, unsigned asize, ReadStop st
     c.bound[p] = g() % 5 != 0;
     c.hold[p] = c.clean || g() % 4 == 0;
     c.clk[p] = Clock::mhz(5.0 + static_cast<double>(g() % 1150) / 10.0, g() % 200000);
-    c.pat[p] = memctrl_pattern(g);
+    c.pat[p] = test_traffic::random_line_pattern(g);
     AddrGenConfig& a = c.cfg.ports[p];
     a.words_per_line = 1 + g() % 50;
     a.line_stride = a.words_per_line + g() % 20;

@@ -24,6 +24,7 @@
 
 #include "memctrl/reference.h"
 #include "memctrl_cases.h"
+#include "recording_schedule.h"
 #include "sram/ssram_pins.h"
 
 using namespace stereovp::mem;
@@ -32,22 +33,7 @@ using stereovp::mem::rtltest::memctrl_case;
 
 namespace {
 
-// A producer/consumer that logs every outcome (edge, accepted, word).
-class Rec : public PatternSchedule {
- public:
-  using PatternSchedule::PatternSchedule;
-  void outcome(std::uint64_t seq, std::uint64_t edge, bool acc, std::uint32_t w) override {
-    PatternSchedule::outcome(seq, edge, acc, w);
-    log.push_back({edge, acc, w});
-  }
-  struct E {
-    std::uint64_t edge;
-    bool acc;
-    std::uint32_t w;
-    bool operator==(const E& o) const { return edge == o.edge && acc == o.acc && w == o.w; }
-  };
-  std::vector<E> log;
-};
+using Rec = stereovp::mem::test_traffic::RecordingSchedule;
 
 struct MemAccess {
   std::uint64_t cycle;  // controller cycle the access is on the pins
