@@ -2,8 +2,9 @@
 // Randomized controller traffic for the RTL equivalence (test_memctrl_rtl.cpp), drawn as
 // tests/memctrl/test_memctrl_equiv.cpp draws its cases (random clocks and phases, line patterns,
 // geometries, enables, visit and priority orders, policy parameters), with the FIFO depth and the
-// read stop of the Verilated build fixed, the policy taken in turn, and every other case "clean":
-// every producer and consumer holds (stalls) instead of losing words.
+// read stop of the Verilated build fixed, the policy taken in turn, visit and priority orders that
+// sometimes name only some ports, and every other case "clean": every producer and consumer holds
+// (stalls) instead of losing words.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -41,6 +42,9 @@ inline MemctrlCase memctrl_case(std::uint64_t index, unsigned asize, ReadStop st
   if (g() % 2) c.cfg.fp_length = 1 + g() % c.depth;
   std::shuffle(c.cfg.visit_order.begin(), c.cfg.visit_order.end(), g);
   std::shuffle(c.cfg.priority.begin(), c.cfg.priority.end(), g);
+  // Orders that name only some ports (the configuration allows it): the RTL's list lengths.
+  if (g() % 4 == 0) c.cfg.visit_order.resize(1 + g() % 8);
+  if (g() % 4 == 0) c.cfg.priority.resize(1 + g() % 8);
   for (int p = 0; p < kPorts; ++p) {
     c.bound[p] = g() % 5 != 0;
     c.hold[p] = c.clean || g() % 4 == 0;
