@@ -3,6 +3,7 @@ add_library(stereovp_camera STATIC
   d5m_registers.cpp
   d5m_sensor.cpp
   camera_interface.cpp
+  d5m_pins.cpp
   image_source.cpp
 )
 target_include_directories(stereovp_camera PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
