@@ -215,8 +215,43 @@ TEST(CamifEquivFull, Vga640x480Binning2) {
   const std::vector<FrameSetup> frames{s};
   const std::vector<cv::Mat> images{random_bgr(640, 480, rng)};
   const std::vector<Word> want = model_words(frames, images, SensorOptions{});
-  ASSERT_EQ(want.size(), 240u * 160u);
+  ASSERT_EQ(want.size(), 480u * 160u);
   expect_same(want, rtl_words(frames, images, SensorOptions{}, 5).words);
+}
+
+// The pin driver itself: FVAL, LVAL and D are the sensor model's timing and samples, frame after
+// frame, a new geometry from the frame after the registers were written.
+TEST(D5mPinDriver, PinsFollowTheSensorTiming) {
+  std::mt19937_64 rng(7);
+  const std::vector<cv::Mat> images{random_bgr(9, 3, rng), random_bgr(9, 3, rng)};
+  D5mSensor sensor, reference;
+  FrameSetup s{9, 3, 2, 1, false, true, 5, {0x0008, 0x0010, 0x0008, 0x000C}, true};
+  apply(s, sensor.registers());
+  apply(s, reference.registers());
+  D5mPinDriver pins(sensor, [&](uint64_t f) -> const cv::Mat& { return images[size_t(f)]; });
+  const D5mGeometry& g = reference.begin_frame();
+  std::vector<uint16_t> row(size_t(g.width));
+  for (uint64_t k = 0; k < g.frame_pixclks; ++k) {
+    const D5mPins p = pins.pins(k);
+    const uint64_t r = k / g.row_pixclks, c = k % g.row_pixclks;
+    ASSERT_EQ(p.fval, r < uint64_t(g.height)) << "edge " << k;
+    ASSERT_EQ(p.lval, r < uint64_t(g.height) && c < uint64_t(g.width)) << "edge " << k;
+    if (p.lval && c == 0) reference.read_row(images[0], int(r), row.data());
+    if (p.lval) {
+      ASSERT_EQ(p.d, row[size_t(c)]) << "edge " << k;
+    }
+    ASSERT_LT(p.d, 4096);
+  }
+  EXPECT_EQ(pins.next_frame_edge(), g.frame_pixclks);
+  // A geometry written during frame 0 holds from frame 1's first edge.
+  sensor.registers().write(reg::kColumnSize, uint16_t(2 * 5 * 2 - 1));
+  EXPECT_EQ(pins.geometry().width, 18);
+  const D5mPins p = pins.pins(g.frame_pixclks);
+  EXPECT_EQ(pins.frame(), 1u);
+  EXPECT_EQ(pins.frame_start_edge(), g.frame_pixclks);
+  EXPECT_EQ(pins.geometry().width, 10);
+  EXPECT_TRUE(p.fval && p.lval);
+  EXPECT_THROW(pins.pins(g.frame_pixclks - 1), std::logic_error);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "vga/vga_timing.h"
 
 using namespace stereovp;
+using mem::ps_t;
 using vga::VgaTiming;
 
 namespace {
@@ -81,7 +82,8 @@ void run_case(const Case& c) {
   const mem::Clock wclk = mem::Clock::mhz(c.wmhz, rng() % 100000);
   const vga::TimingConfig tc = VgaTiming::config_mhz(c.rmhz, rng() % 100000);
   const mem::Clock rclk = VgaTiming(tc).clock();
-  const uint64_t nr = VgaTiming::kFrameClocks * frames + 10;  // read edges simulated
+  // Read edges simulated: the model's stream ends after `frames` (the RTL would go on reading).
+  const uint64_t nr = VgaTiming::kFrameClocks * frames;
   const ps_t span = rclk.edge(nr);
   const size_t nw = size_t(wclk.at_or_after(span));
   const uint64_t wframe = uint64_t(double(VgaTiming::kFrameClocks) * c.wmhz / c.rmhz);
