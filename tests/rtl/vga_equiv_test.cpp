@@ -75,155 +75,186 @@ std::vector<bool> writer_pattern(std::mt19937_64& rng, size_t n, uint64_t frame_
   return on;
 }
 
+const unsigned kFrames = 3;
+
+uint8_t mode_pin(vga::DisplayMode m) {
+  return m == vga::DisplayMode::kDisparity ? 0 : m == vga::DisplayMode::kLeft ? 1 : 2;
+}
+
+// The model side: the scan-out (every frame captured, the display per frame) reading the FIFO model.
+struct ModelSide {
+  ModelSide(const Case& c, const vga::TimingConfig& tc, const mem::Clock& wclk, const std::vector<FrameDisplay>& show)
+      : scanout(scanout_config(c, tc)), rec(scanout), fifo(fifo_config(c, wclk, scanout.timing().clock())) {
+    scanout.set_display_selector([show](uint64_t f) {
+      return vga::VgaScanout::FrameDisplay{show[size_t(f)].mode, false, show[size_t(f)].enable};
+    });
+    scanout.declare_all();
+    fifo.attach(mem::AsyncFifo::kRead, &rec);
+  }
+  static vga::ScanoutConfig scanout_config(const Case& c, const vga::TimingConfig& tc) {
+    vga::ScanoutConfig sc;
+    sc.timing = tc;
+    sc.num_disparities = c.num_disparities;
+    sc.frames = kFrames;
+    for (unsigned f = 0; f < kFrames; ++f) sc.capture_frames.insert(f);
+    return sc;
+  }
+  static mem::AsyncFifo::Config fifo_config(const Case& c, const mem::Clock& wclk, const mem::Clock& rclk) {
+    mem::AsyncFifo::Config fc;
+    fc.name = "vga";
+    fc.depth = 1u << c.asize;
+    fc.wclk = wclk;
+    fc.rclk = rclk;
+    return fc;
+  }
+  vga::VgaScanout scanout;
+  RecordingScanout rec;
+  mem::AsyncFifo fifo;
+};
+
+// What the RTL did: its reads, the monitor image on its DAC pins, its pulses.
+struct RtlRun {
+  std::vector<Read> reads;
+  std::vector<cv::Mat> shown;
+  uint64_t underflow_pulses = 0, frame_done_pulses = 0, writes = 0;
+};
+
+// The pins after the edge that starts pixel `pos`: syncs and blanking against VgaTiming, the
+// active pixel into the monitor image.
 template <class Top>
-void run_case(const Case& c) {
-  std::mt19937_64 rng(c.seed);
-  const unsigned frames = 3;
-  const mem::Clock wclk = mem::Clock::mhz(c.wmhz, rng() % 100000);
-  const vga::TimingConfig tc = VgaTiming::config_mhz(c.rmhz, rng() % 100000);
-  const mem::Clock rclk = VgaTiming(tc).clock();
-  // Read edges simulated: the model's stream ends after `frames` (the RTL would go on reading).
-  const uint64_t nr = VgaTiming::kFrameClocks * frames;
-  const ps_t span = rclk.edge(nr);
-  const size_t nw = size_t(wclk.at_or_after(span));
-  const uint64_t wframe = uint64_t(double(VgaTiming::kFrameClocks) * c.wmhz / c.rmhz);
-  const std::vector<bool> on = writer_pattern(rng, nw, wframe, frames);
-  // Per frame display setting; the model asks at each frame's end, the RTL samples at its start.
-  std::vector<FrameDisplay> show;
-  const vga::DisplayMode modes[] = {vga::DisplayMode::kDisparity, vga::DisplayMode::kLeft,
-                                    vga::DisplayMode::kRight};
-  for (unsigned f = 0; f < frames; ++f) show.push_back({modes[(c.seed + f) % 3], f != 1 || c.seed % 2 == 0});
-  show[0].mode = vga::DisplayMode::kDisparity;
-  show[0].enable = true;
+void take_pixel(const Top& top, const vga::PixelPos& pos, uint64_t edge, RtlRun& run) {
+  const bool active = VgaTiming::is_active(pos);
+  ASSERT_EQ(bool(top.vga_blank_n), active) << "edge " << edge;
+  ASSERT_EQ(bool(top.vga_hs), !(pos.pixel >= VgaTiming::kHSyncBegin && pos.pixel < VgaTiming::kHSyncEnd))
+      << "HSYNC at edge " << edge;
+  ASSERT_EQ(bool(top.vga_vs), !(pos.line >= VgaTiming::kVSyncBegin && pos.line < VgaTiming::kVSyncEnd))
+      << "VSYNC at edge " << edge;
+  ASSERT_FALSE(top.vga_sync_n);
+  ASSERT_NE(top.vga_clk, top.rclk);
+  if (active) {
+    for (uint16_t v : {top.vga_r, top.vga_g, top.vga_b}) ASSERT_EQ(v & 3, v >> 8) << "DAC LSBs, edge " << edge;
+    run.shown[size_t(pos.frame)].at<cv::Vec3b>(int(pos.line), int(pos.pixel)) =
+        cv::Vec3b(uint8_t(top.vga_b >> 2), uint8_t(top.vga_g >> 2), uint8_t(top.vga_r >> 2));
+  } else {
+    ASSERT_EQ(top.vga_r | top.vga_g | top.vga_b, 0) << "DAC in blanking, edge " << edge;
+  }
+  run.underflow_pulses += top.underflow;
+  run.frame_done_pulses += top.frame_done;
+}
 
-  vga::ScanoutConfig sc;
-  sc.timing = tc;
-  sc.num_disparities = c.num_disparities;
-  sc.frames = frames;
-  for (unsigned f = 0; f < frames; ++f) sc.capture_frames.insert(f);
-  vga::VgaScanout scanout(sc);
-  scanout.set_display_selector([&](uint64_t f) {
-    return vga::VgaScanout::FrameDisplay{show[size_t(f)].mode, false, show[size_t(f)].enable};
-  });
-  scanout.declare_all();
-  RecordingScanout rec(scanout);
-  mem::AsyncFifo::Config fc;
-  fc.name = "vga";
-  fc.depth = 1u << c.asize;
-  fc.wclk = wclk;
-  fc.rclk = rclk;
-  mem::AsyncFifo model(fc);
-  model.attach(mem::AsyncFifo::kRead, &rec);
+// Words: mostly small values (disparities < D, some beyond it), any byte now and then.
+uint32_t random_word(std::mt19937_64& rng, unsigned num_disparities) {
+  uint32_t w = 0;
+  for (int b = 0; b < 4; ++b)
+    w |= (rng() % 8 == 0 ? uint32_t(rng() % 256) : uint32_t(rng() % (num_disparities + 4))) << (8 * b);
+  return w;
+}
 
+template <class Top>
+void reset(Top& top) {
+  top.wclk = top.rclk = top.winc = 0;
+  for (int rst : {1, 0, 1}) {  // a real falling edge of the reset
+    top.rst_n = uint8_t(rst);
+    top.eval();
+  }
+}
+
+// Both sides from one writer, edge by edge in time order, over kFrames frames (the model's stream
+// ends there; the RTL would go on reading).
+template <class Top>
+void simulate(const Case& c, std::mt19937_64& rng, const vga::TimingConfig& tc, const mem::Clock& wclk,
+              const std::vector<FrameDisplay>& show, mem::AsyncFifo& model, RtlRun& run) {
+  const VgaTiming timing(tc);
+  const mem::Clock& rclk = timing.clock();
+  const uint64_t nr = VgaTiming::kFrameClocks * kFrames;
+  const size_t nw = size_t(wclk.at_or_after(rclk.edge(nr)));
+  const std::vector<bool> on =
+      writer_pattern(rng, nw, uint64_t(double(VgaTiming::kFrameClocks) * c.wmhz / c.rmhz), kFrames);
   auto ctx = std::make_unique<VerilatedContext>();
   auto top = std::make_unique<Top>(ctx.get());
-  top->wclk = 0;
-  top->rclk = 0;
-  top->winc = 0;
-  top->rst_n = 1;
-  top->eval();
-  top->rst_n = 0;
-  top->eval();
-  top->rst_n = 1;
-  top->eval();
-
-  // Words: mostly small values (disparities < D, some beyond it), any byte now and then.
-  auto next_word = [&]() {
-    uint32_t w = 0;
-    for (int b = 0; b < 4; ++b) {
-      const uint32_t v = rng() % 8 == 0 ? uint32_t(rng() % 256) : uint32_t(rng() % (c.num_disparities + 4));
-      w |= v << (8 * b);
-    }
-    return w;
-  };
-  std::vector<Read> rtl_reads;
-  std::vector<cv::Mat> shown(frames);
-  for (auto& m : shown) m = cv::Mat(VgaTiming::kVActive, VgaTiming::kHActive, CV_8UC3, cv::Scalar(1, 2, 3));
-  uint64_t underflow_pulses = 0, frame_done_pulses = 0, writes = 0;
+  reset(*top);
+  run.shown.assign(kFrames, cv::Mat());
+  for (auto& m : run.shown) m = cv::Mat(VgaTiming::kVActive, VgaTiming::kHActive, CV_8UC3, cv::Scalar(1, 2, 3));
   size_t kw = 0;
-  uint64_t kr = 0;
-  while (kr < nr && kw < nw) {
-    const ps_t tw = wclk.edge(kw), tr = rclk.edge(kr);
-    const ps_t t = std::min(tw, tr);
+  for (uint64_t kr = 0; kr < nr && kw < nw;) {
+    const ps_t tw = wclk.edge(kw), tr = rclk.edge(kr), t = std::min(tw, tr);
     const bool we = tw == t, re = tr == t;
     const bool wi = we && on[kw] && !top->wfull;
-    const uint32_t wd = wi ? next_word() : 0;
-    const vga::PixelPos pos = VgaTiming(tc).position(kr);
-    if (re && pos.frame < frames) {
-      top->mode = uint8_t(show[size_t(pos.frame)].mode == vga::DisplayMode::kDisparity ? 0
-                          : show[size_t(pos.frame)].mode == vga::DisplayMode::kLeft  ? 1
-                                                                                      : 2);
-      top->video_en = show[size_t(pos.frame)].enable;
-    }
+    const uint32_t wd = wi ? random_word(rng, c.num_disparities) : 0;
+    const vga::PixelPos pos = timing.position(kr);
+    // The display setting of the frame: the RTL samples it at the frame's first pixel.
+    top->mode = mode_pin(show[size_t(pos.frame)].mode);
+    top->video_en = show[size_t(pos.frame)].enable;
     top->winc = wi;
     top->wdata = wd;
     top->eval();
-    if (re && top->rinc && pos.frame < frames) rtl_reads.push_back({kr, !top->rempty, top->rempty ? 0u : top->rdata});
+    if (re && top->rinc) run.reads.push_back({kr, !top->rempty, top->rempty ? 0u : top->rdata});
     if (wi) {
       ASSERT_TRUE(model.write_edge(kw, wd)) << "model FIFO full where the RTL's is not, write edge " << kw;
-      ++writes;
+      ++run.writes;
     }
-    if (we) top->wclk = 1;
-    if (re) top->rclk = 1;
+    top->wclk = we;
+    top->rclk = re;
     top->eval();
-    top->wclk = 0;
-    top->rclk = 0;
+    top->wclk = top->rclk = 0;
     top->eval();
-    if (re && pos.frame < frames) {
-      // The pins now show pixel `pos` (registered at edge kr).
-      const bool active = VgaTiming::is_active(pos);
-      ASSERT_EQ(bool(top->vga_blank_n), active) << "edge " << kr;
-      ASSERT_EQ(bool(top->vga_hs), !(pos.pixel >= VgaTiming::kHSyncBegin && pos.pixel < VgaTiming::kHSyncEnd))
-          << "HSYNC at edge " << kr;
-      ASSERT_EQ(bool(top->vga_vs), !(pos.line >= VgaTiming::kVSyncBegin && pos.line < VgaTiming::kVSyncEnd))
-          << "VSYNC at edge " << kr;
-      ASSERT_FALSE(top->vga_sync_n);
-      ASSERT_NE(top->vga_clk, top->rclk);
-      if (active) {
-        for (uint16_t v : {top->vga_r, top->vga_g, top->vga_b}) ASSERT_EQ(v & 3, v >> 8) << "DAC LSBs, edge " << kr;
-        shown[size_t(pos.frame)].at<cv::Vec3b>(int(pos.line), int(pos.pixel)) =
-            cv::Vec3b(uint8_t(top->vga_b >> 2), uint8_t(top->vga_g >> 2), uint8_t(top->vga_r >> 2));
-      } else {
-        ASSERT_EQ(top->vga_r | top->vga_g | top->vga_b, 0) << "DAC in blanking, edge " << kr;
-      }
-      underflow_pulses += top->underflow;
-      frame_done_pulses += top->frame_done;
+    if (re) {
+      take_pixel(*top, pos, kr, run);
+      if (::testing::Test::HasFatalFailure()) return;
     }
-    if (we) ++kw;
-    if (re) ++kr;
+    kw += we;
+    kr += re;
   }
-  model.advance_attached_to(rclk.edge(kr));
-  ASSERT_EQ(scanout.frames_shown(), frames);
+  model.advance_attached_to(rclk.edge(nr));
+}
+
+void compare(ModelSide& m, const RtlRun& run) {
+  ASSERT_EQ(m.scanout.frames_shown(), kFrames);
   // Read edges, outcomes and words.
-  ASSERT_FALSE(rec.reads.empty());
-  for (size_t i = 0; i < std::min(rec.reads.size(), rtl_reads.size()); ++i)
-    ASSERT_TRUE(rec.reads[i] == rtl_reads[i])
-        << "read " << i << ": model edge " << rec.reads[i].edge << (rec.reads[i].accepted ? " word " : " refused ")
-        << rec.reads[i].word << ", RTL edge " << rtl_reads[i].edge << (rtl_reads[i].accepted ? " word " : " refused ")
-        << rtl_reads[i].word;
-  ASSERT_EQ(rec.reads.size(), rtl_reads.size());
-  ASSERT_EQ(rec.reads.size(), VgaTiming::kWordsPerFrame * frames);
+  const std::vector<Read>& want = m.rec.reads;
+  for (size_t i = 0; i < std::min(want.size(), run.reads.size()); ++i)
+    ASSERT_TRUE(want[i] == run.reads[i])
+        << "read " << i << ": model edge " << want[i].edge << (want[i].accepted ? " word " : " refused ")
+        << want[i].word << ", RTL edge " << run.reads[i].edge << (run.reads[i].accepted ? " word " : " refused ")
+        << run.reads[i].word;
+  ASSERT_EQ(want.size(), run.reads.size());
+  ASSERT_EQ(want.size(), VgaTiming::kWordsPerFrame * kFrames);
   // Pixels: the DAC against the model's monitor image.
-  for (unsigned f = 0; f < frames; ++f) {
-    const cv::Mat& want = scanout.capture(f);
+  for (unsigned f = 0; f < kFrames; ++f) {
+    const cv::Mat& img = m.scanout.capture(f);
     cv::Mat diff;
-    cv::compare(want, shown[f], diff, cv::CMP_NE);
-    const int bad = cv::countNonZero(diff.reshape(1));
-    if (bad) {
-      for (int y = 0; y < want.rows; ++y)
-        for (int x = 0; x < want.cols; ++x)
-          ASSERT_EQ(want.at<cv::Vec3b>(y, x), shown[f].at<cv::Vec3b>(y, x))
-              << "frame " << f << " pixel (" << x << ", " << y << ")";
-    }
+    cv::compare(img, run.shown[f], diff, cv::CMP_NE);
+    if (cv::countNonZero(diff.reshape(1)) == 0) continue;
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols; ++x)
+        ASSERT_EQ(img.at<cv::Vec3b>(y, x), run.shown[f].at<cv::Vec3b>(y, x))
+            << "frame " << f << " pixel (" << x << ", " << y << ")";
   }
   // Underflows: the model's count, the RTL's pulses, and the test must have made some.
-  EXPECT_EQ(scanout.stats().underflows, underflow_pulses);
-  EXPECT_EQ(model.stats().underflow.count, underflow_pulses);
-  EXPECT_GT(underflow_pulses, 100u);
-  EXPECT_LT(underflow_pulses, rec.reads.size() / 2);
-  EXPECT_EQ(frame_done_pulses, frames);
-  EXPECT_EQ(model.stats().writes, writes);
-  ::testing::Test::RecordProperty("underflows", std::to_string(underflow_pulses));
+  EXPECT_EQ(m.scanout.stats().underflows, run.underflow_pulses);
+  EXPECT_EQ(m.fifo.stats().underflow.count, run.underflow_pulses);
+  EXPECT_GT(run.underflow_pulses, 100u);
+  EXPECT_LT(run.underflow_pulses, want.size() / 2);
+  EXPECT_EQ(run.frame_done_pulses, kFrames);
+  EXPECT_EQ(m.fifo.stats().writes, run.writes);
+  ::testing::Test::RecordProperty("underflows", std::to_string(run.underflow_pulses));
+}
+
+template <class Top>
+void run_case(const Case& c) {
+  std::mt19937_64 rng(c.seed);
+  const mem::Clock wclk = mem::Clock::mhz(c.wmhz, rng() % 100000);
+  const vga::TimingConfig tc = VgaTiming::config_mhz(c.rmhz, rng() % 100000);
+  // Per frame display setting; the model asks at each frame's end, the RTL samples at its start.
+  const vga::DisplayMode modes[] = {vga::DisplayMode::kDisparity, vga::DisplayMode::kLeft,
+                                    vga::DisplayMode::kRight};
+  std::vector<FrameDisplay> show{{vga::DisplayMode::kDisparity, true}};
+  for (unsigned f = 1; f < kFrames; ++f) show.push_back({modes[(c.seed + f) % 3], f != 1 || c.seed % 2 == 0});
+  ModelSide model(c, tc, wclk, show);
+  RtlRun run;
+  simulate<Top>(c, rng, tc, wclk, show, model.fifo, run);
+  if (::testing::Test::HasFatalFailure()) return;
+  compare(model, run);
 }
 
 class VgaEquiv : public ::testing::TestWithParam<Case> {};
