@@ -6,8 +6,10 @@
 // Timing (docs/vga.md): a frame starts with its first active pixel; a line is 640 active pixels,
 // 16 front porch, 96 HSYNC (low), 48 back porch; a frame 480 active lines, 10 front porch,
 // 2 VSYNC (low), 33 back porch. The first rising edge after rst_n is released starts pixel 0 of
-// line 0 of frame 0 (the model's start_edge). (h, v) is the position of the pixel the next edge
-// starts; everything the DAC shows for that pixel is registered at that edge.
+// line RESET_LINE: with the default 480 the first frame starts after one vertical blanking
+// (45 lines, 36,000 pixel clocks), as the platform's board starts its VGA model (start_edge);
+// with 0 it starts at once. (h, v) is the position of the pixel the next edge starts; everything
+// the DAC shows for that pixel is registered at that edge.
 //
 // FIFO read: word w of active line l is read at the edge that starts pixel 4w (rinc is high in
 // the period before it), taking the first-word-fall-through head rdata; a read while rempty is
@@ -26,7 +28,8 @@
 `default_nettype none
 
 module vga_ctrl #(
-  parameter NUM_DISPARITIES = 64  // D of the disparity scaling, 2..256
+  parameter NUM_DISPARITIES = 64,  // D of the disparity scaling, 2..256
+  parameter RESET_LINE      = 480  // line the scan starts in after reset (0..524)
 ) (
   input  wire        clk,          // pixel clock
   input  wire        rst_n,        // asynchronous, active low
@@ -96,7 +99,7 @@ module vga_ctrl #(
   always @(posedge clk or negedge rst_n) begin
     if (!rst_n) begin
       h           <= 10'd0;
-      v           <= 10'd0;
+      v           <= RESET_LINE[9:0];
       word_q      <= 32'd0;
       lost_q      <= 1'b0;
       en_q        <= 1'b0;

@@ -20,8 +20,9 @@ stereovp_add_test(test_camif_rtl
   TIMEOUT 300)
 
 # The VGA controller RTL behind the async FIFO RTL (vga_tb.v) against the VGA model:
-#   stereovp_rtl_vga_tb_a5_d64 -> Vvga_tb_a5_d64 (32 words, D = 64), _a3_d32 (8 words, D = 32)
-function(stereovp_verilate_vga_tb asize d)
+#   stereovp_rtl_vga_tb_a5_d64 -> Vvga_tb_a5_d64 (32 words, D = 64, RESET_LINE 480 as on the board)
+#   stereovp_rtl_vga_tb_a3_d32 -> Vvga_tb_a3_d32 (8 words, D = 32, RESET_LINE 0)
+function(stereovp_verilate_vga_tb asize d reset_line)
   set(prefix Vvga_tb_a${asize}_d${d})
   add_library(stereovp_rtl_vga_tb_a${asize}_d${d} STATIC)
   verilate(stereovp_rtl_vga_tb_a${asize}_d${d}
@@ -29,15 +30,15 @@ function(stereovp_verilate_vga_tb asize d)
     TOP_MODULE vga_tb
     PREFIX ${prefix}
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${prefix}
-    VERILATOR_ARGS -O3 -Wall -GASIZE=${asize} -GNUM_DISPARITIES=${d}
+    VERILATOR_ARGS -O3 -Wall -GASIZE=${asize} -GNUM_DISPARITIES=${d} -GRESET_LINE=${reset_line}
     OPT_FAST -O2)
 endfunction()
 set(STEREOVP_FIFO_RTL_FILES)
 foreach(f async_fifo fifomem sync_r2w sync_w2r rptr_empty wptr_full)
   list(APPEND STEREOVP_FIFO_RTL_FILES ${PROJECT_SOURCE_DIR}/rtl/fifo/${f}.v)
 endforeach()
-stereovp_verilate_vga_tb(5 64)
-stereovp_verilate_vga_tb(3 32)
+stereovp_verilate_vga_tb(5 64 480)
+stereovp_verilate_vga_tb(3 32 0)
 stereovp_add_test(test_vga_rtl
   SOURCES vga_equiv_test.cpp
   LIBS stereovp_rtl_vga_tb_a5_d64 stereovp_rtl_vga_tb_a3_d32 stereovp_vga

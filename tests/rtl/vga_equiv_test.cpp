@@ -52,7 +52,7 @@ class RecordingScanout : public mem::SideSchedule {
 
 struct Case {
   uint64_t seed;
-  unsigned asize, num_disparities;
+  unsigned asize, num_disparities, reset_line;  // reset_line: the tb's RESET_LINE (CMake)
   double wmhz, rmhz;
 };
 
@@ -63,15 +63,17 @@ struct FrameDisplay {
 };
 
 // Wclk edges at which the writer pauses: a few random gaps per frame and one long one over the
-// end of frame 1 (the stream then runs shifted by the lost words, as on the board).
-std::vector<bool> writer_pattern(std::mt19937_64& rng, size_t n, uint64_t frame_edges, unsigned frames) {
+// end of frame 1 (the stream then runs shifted by the lost words, as on the board). Frame f
+// starts near write edge first + f * frame_edges.
+std::vector<bool> writer_pattern(std::mt19937_64& rng, size_t n, uint64_t first, uint64_t frame_edges,
+                                 unsigned frames) {
   std::vector<bool> on(n, true);
   auto gap = [&](uint64_t at, uint64_t len) {
     for (uint64_t k = at; k < std::min<uint64_t>(n, at + len); ++k) on[size_t(k)] = false;
   };
   for (unsigned f = 0; f < frames; ++f)
-    for (int g = 0; g < 3; ++g) gap(f * frame_edges + rng() % frame_edges, 20 + rng() % 4000);
-  gap(2 * frame_edges - frame_edges / 50, frame_edges / 25);
+    for (int g = 0; g < 3; ++g) gap(first + f * frame_edges + rng() % frame_edges, 20 + rng() % 4000);
+  gap(first + 2 * frame_edges - frame_edges / 50, frame_edges / 25);
   return on;
 }
 
@@ -166,10 +168,11 @@ void simulate(const Case& c, std::mt19937_64& rng, const vga::TimingConfig& tc, 
               const std::vector<FrameDisplay>& show, mem::AsyncFifo& model, RtlRun& run) {
   const VgaTiming timing(tc);
   const mem::Clock& rclk = timing.clock();
-  const uint64_t nr = VgaTiming::kFrameClocks * kFrames;
+  const uint64_t start = tc.start_edge, nr = start + VgaTiming::kFrameClocks * kFrames;
   const size_t nw = size_t(wclk.at_or_after(rclk.edge(nr)));
-  const std::vector<bool> on =
-      writer_pattern(rng, nw, uint64_t(double(VgaTiming::kFrameClocks) * c.wmhz / c.rmhz), kFrames);
+  const double w_per_r = c.wmhz / c.rmhz;
+  const std::vector<bool> on = writer_pattern(rng, nw, uint64_t(double(start) * w_per_r),
+                                              uint64_t(double(VgaTiming::kFrameClocks) * w_per_r), kFrames);
   auto ctx = std::make_unique<VerilatedContext>();
   auto top = std::make_unique<Top>(ctx.get());
   reset(*top);
@@ -181,7 +184,10 @@ void simulate(const Case& c, std::mt19937_64& rng, const vga::TimingConfig& tc, 
     const bool we = tw == t, re = tr == t;
     const bool wi = we && on[kw] && !top->wfull;
     const uint32_t wd = wi ? random_word(rng, c.num_disparities) : 0;
-    const vga::PixelPos pos = timing.position(kr);
+    // Before the first frame: the lines of vertical blanking the RTL starts in after reset.
+    const vga::PixelPos pos = kr >= start ? timing.position(kr)
+                                          : vga::PixelPos{0, unsigned(c.reset_line + kr / VgaTiming::kHTotal),
+                                                          unsigned(kr % VgaTiming::kHTotal)};
     // The display setting of the frame: the RTL samples it at the frame's first pixel.
     top->mode = mode_pin(show[size_t(pos.frame)].mode);
     top->video_en = show[size_t(pos.frame)].enable;
@@ -244,7 +250,9 @@ template <class Top>
 void run_case(const Case& c) {
   std::mt19937_64 rng(c.seed);
   const mem::Clock wclk = mem::Clock::mhz(c.wmhz, rng() % 100000);
-  const vga::TimingConfig tc = VgaTiming::config_mhz(c.rmhz, rng() % 100000);
+  // The model's first frame starts where the RTL's scan reaches line 0 after reset.
+  const uint64_t start_edge = uint64_t((VgaTiming::kVTotal - c.reset_line) % VgaTiming::kVTotal) * VgaTiming::kHTotal;
+  const vga::TimingConfig tc = VgaTiming::config_mhz(c.rmhz, rng() % 100000, start_edge);
   // Per frame display setting; the model asks at each frame's end, the RTL samples at its start.
   const vga::DisplayMode modes[] = {vga::DisplayMode::kDisparity, vga::DisplayMode::kLeft,
                                     vga::DisplayMode::kRight};
@@ -269,10 +277,12 @@ TEST_P(VgaEquiv, SameReadEdgesAndPixels) {
 
 std::vector<Case> cases() {
   return {
-      {1, 5, 64, 50.0, 25.175},   // the board: 32-word FIFO, controller at 50 MHz, VESA pixel clock
-      {2, 5, 64, 40.0, 25.0},     // Terasic's 25 MHz
-      {3, 3, 32, 50.0, 28.636},   // 8 words, arch 1/2's D = 32, the board oscillator
-      {4, 3, 32, 12.0, 25.175},   // a slower controller clock
+      // 32-word FIFO, D = 64, RESET_LINE 480: the board (controller at 50 MHz, VESA pixel clock)
+      {1, 5, 64, 480, 50.0, 25.175},
+      {2, 5, 64, 480, 40.0, 25.0},     // Terasic's 25 MHz
+      // 8 words, arch 1/2's D = 32, RESET_LINE 0
+      {3, 3, 32, 0, 50.0, 28.636},     // the board's 28.636 MHz oscillator
+      {4, 3, 32, 0, 12.0, 25.175},     // a slower controller clock
   };
 }
 

@@ -5,7 +5,8 @@
 
 module vga_tb #(
   parameter ASIZE           = 5,   // FIFO depth 2**ASIZE
-  parameter NUM_DISPARITIES = 64
+  parameter NUM_DISPARITIES = 64,
+  parameter RESET_LINE      = 480
 ) (
   input  wire        wclk,
   input  wire        rclk,
@@ -33,7 +34,7 @@ module vga_tb #(
   async_fifo #(.DSIZE(32), .ASIZE(ASIZE)) u_fifo (
     .wclk(wclk), .wrst_n(rst_n), .winc(winc), .wdata(wdata), .wfull(wfull),
     .rclk(rclk), .rrst_n(rst_n), .rinc(rinc), .rdata(rdata), .rempty(rempty));
-  vga_ctrl #(.NUM_DISPARITIES(NUM_DISPARITIES)) u_vga (
+  vga_ctrl #(.NUM_DISPARITIES(NUM_DISPARITIES), .RESET_LINE(RESET_LINE)) u_vga (
     .clk(rclk), .rst_n(rst_n), .rdata(rdata), .rempty(rempty), .rinc(rinc),
     .mode(mode), .video_en(video_en), .frame_mode(frame_mode), .underflow(underflow),
     .frame_done(frame_done), .vga_clk(vga_clk), .vga_hs(vga_hs), .vga_vs(vga_vs),
