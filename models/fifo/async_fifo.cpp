@@ -127,6 +127,7 @@ void AsyncFifo::accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t*
   }
   log_[0].newest = log_[1].newest = std::max(log_[0].newest, t);
   maybe_gc();
+  if (probe_) probe_->accepted(static_cast<trace::FifoProbe::Side>(S), t);
 }
 
 void AsyncFifo::gc_logs() {
@@ -217,6 +218,7 @@ bool AsyncFifo::run_attached(ps_t t_limit, std::uint64_t want) {
       x.next_ps = edge(S, x.next);
     } else {
       (S == kWrite ? stats_.overflow : stats_.underflow).add(te);
+      if (probe_) probe_->lost(static_cast<trace::FifoProbe::Side>(S), te);
       sched->outcome(x.seq, x.next, false, 0);
       ++x.seq;
       x.min_edge = x.next + 1;
@@ -279,6 +281,7 @@ bool AsyncFifo::write_edge_cached(std::uint64_t k, std::uint32_t data) {
   // while the synchronizer holds its reset value, never full at reset.
   if (k >= 1 && w_total() - (k >= 3 ? reads_before_write_edge(static_cast<std::int64_t>(k) - 3) : 0) == cfg_.depth) {
     stats_.overflow.add(t);
+    if (probe_) probe_->lost(trace::FifoProbe::kWrite, t);
     return false;
   }
   record<kWrite>(k, t, data, nullptr);
@@ -286,6 +289,7 @@ bool AsyncFifo::write_edge_cached(std::uint64_t k, std::uint32_t data) {
   stats_.high_water = std::max(stats_.high_water, wlevel_after_cached(k));
   log_[0].newest = log_[1].newest = std::max(log_[0].newest, t);
   maybe_gc();
+  if (probe_) probe_->accepted(trace::FifoProbe::kWrite, t);
   return true;
 }
 
@@ -293,6 +297,7 @@ bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
   const ps_t t = direct_write_ps(k);
   if (flag_after<kWrite>(static_cast<std::int64_t>(k) - 1)) {
     stats_.overflow.add(t);
+    if (probe_) probe_->lost(trace::FifoProbe::kWrite, t);
     return false;
   }
   accept<kWrite>(k, t, data, nullptr);
@@ -320,6 +325,7 @@ bool AsyncFifo::read_edge(std::uint64_t i, std::uint32_t* data) {
   const ps_t t = direct_read_ps(i);
   if (flag_after<kRead>(static_cast<std::int64_t>(i) - 1)) {
     stats_.underflow.add(t);
+    if (probe_) probe_->lost(trace::FifoProbe::kRead, t);
     return false;
   }
   accept<kRead>(i, t, 0, data);

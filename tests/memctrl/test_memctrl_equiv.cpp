@@ -14,40 +14,14 @@
 #include "memctrl/engine.h"
 #include "memctrl/reference.h"
 #include "sram/sram_array.h"
+#include "recording_schedule.h"
 #include "traffic/line_schedule.h"
 
 using namespace stereovp::mem;
 
 namespace {
 
-class Rec : public PatternSchedule {
- public:
-  using PatternSchedule::PatternSchedule;
-  void outcome(std::uint64_t seq, std::uint64_t edge, bool acc, std::uint32_t w) override {
-    PatternSchedule::outcome(seq, edge, acc, w);
-    log.push_back({edge, acc, w});
-  }
-  struct E {
-    std::uint64_t edge;
-    bool acc;
-    std::uint32_t w;
-    bool operator==(const E& o) const { return edge == o.edge && acc == o.acc && w == o.w; }
-  };
-  std::vector<E> log;
-};
-
-LinePattern random_pattern(std::mt19937_64& g) {
-  LinePattern p;
-  p.words_per_line = 1 + g() % 40;
-  p.word_spacing = 1 + g() % 6;
-  p.line_offset = g() % 10;
-  p.line_period = p.line_offset + (p.words_per_line - 1) * p.word_spacing + 1 + g() % 120;
-  p.lines_per_frame = 1 + g() % 10;
-  p.frame_period = p.lines_per_frame * p.line_period + g() % 600;
-  p.frames = 1 + g() % 1000;
-  p.start = g() % 2000;
-  return p;
-}
+using Rec = test_traffic::RecordingSchedule;
 
 struct Case {
   CtrlConfig cfg;
@@ -76,7 +50,7 @@ Case random_case(std::uint64_t seed) {
     c.bound[p] = g() % 5 != 0;
     c.hold[p] = g() % 4 == 0;
     c.clk[p] = Clock::mhz(5.0 + static_cast<double>(g() % 1150) / 10.0, g() % 200000);
-    c.pat[p] = random_pattern(g);
+    c.pat[p] = test_traffic::random_line_pattern(g);
     AddrGenConfig& a = c.cfg.ports[p];
     a.words_per_line = 1 + g() % 50;
     a.line_stride = a.words_per_line + g() % 20;
@@ -90,10 +64,24 @@ Case random_case(std::uint64_t seed) {
 
 struct Coverage { std::uint64_t bursts = 0, late = 0, lost = 0, stalls = 0, words = 0; };
 
+// The trace probe's calls per side (each side's calls come in its own time order; the two sides'
+// interleaving depends on the lazy evaluation, not on the engine's results).
+struct ProbeLog : stereovp::trace::FifoProbe {
+  struct Call {
+    bool accepted;
+    ps_t t;
+    bool operator==(const Call& o) const { return accepted == o.accepted && t == o.t; }
+  };
+  std::vector<Call> side[2];
+  void accepted(Side s, ps_t t) override { side[s].push_back({true, t}); }
+  void lost(Side s, ps_t t) override { side[s].push_back({false, t}); }
+};
+
 // One engine (step or batch) on the case's FIFOs and schedules, run to the case's end.
 struct EngineRun {
   std::array<std::unique_ptr<AsyncFifo>, kPorts> fifo;
   std::array<std::unique_ptr<Rec>, kPorts> sched;
+  std::array<ProbeLog, kPorts> probe;
   SramArray mem{/*shadow_tags=*/true};
   ArrayBackend backend{mem};
   std::unique_ptr<Controller> ctrl;
@@ -110,6 +98,7 @@ struct EngineRun {
       fifo[p] = std::make_unique<AsyncFifo>(fc);
       sched[p] = std::make_unique<Rec>(c.pat[p], p, c.hold[p]);
       fifo[p]->attach(rd ? AsyncFifo::kRead : AsyncFifo::kWrite, sched[p].get());
+      fifo[p]->set_probe(&probe[p]);
       fptr[p] = fifo[p].get();
     }
     CtrlConfig cfg = c.cfg;
@@ -147,7 +136,7 @@ void expect_same_outcomes(const std::vector<Rec::E>& a, const std::vector<Rec::E
 
 // Everything the batch engine must share with the step engine beyond the reference's view: FIFO
 // statistics (losses with their first and last times, stalls, high water), the controller's
-// port statistics, its final cycle and the SRAM's words and tags.
+// port statistics, its final cycle, the trace probe's calls and the SRAM's words and tags.
 //
 // The other sides are first evaluated past anything either engine looked at (the engines may have
 // looked ahead differently far, never differently): from there on only the schedules act, so
@@ -185,6 +174,8 @@ void expect_same_state(const Case& c, const EngineRun& a, const EngineRun& b) {
     EXPECT_EQ(f.read_stalls, g.read_stalls) << port_name(p);
     EXPECT_EQ(f.high_water, g.high_water) << port_name(p);
     EXPECT_EQ(a.ctrl->addr_gen(p).frame(), b.ctrl->addr_gen(p).frame()) << port_name(p);
+    for (int side = 0; side < 2; ++side)
+      EXPECT_TRUE(a.probe[p].side[side] == b.probe[p].side[side]) << port_name(p) << " trace probe, side " << side;
   }
   for (std::uint32_t w = 0; w < SramArray::kWords; ++w) {
     const SramTag x = a.mem.tag(w), y = b.mem.tag(w);

@@ -1,8 +1,8 @@
 #pragma once
 // Test traffic for the memory controller's equivalence tests: a PatternSchedule that logs every
 // outcome (edge, accepted, word) and a random line pattern (bursty lines of words at random
-// spacings and offsets, a random number of frames). tests/rtl/test_memctrl_rtl.cpp uses both; the
-// same shapes are in tests/memctrl/test_memctrl_equiv.cpp, which may move to this header.
+// spacings and offsets, a random number of frames), for tests/rtl/test_memctrl_rtl.cpp and
+// tests/memctrl/test_memctrl_equiv.cpp.
 #include <cstdint>
 #include <random>
 #include <vector>
