@@ -13,6 +13,7 @@ add_executable(stereovp
   cmd_sweep_slurm.cpp
   build_info.cpp
   completion.cpp
+  trace_options.cpp
 )
 # The configuration as types (no SystemC): the CLI's resolution, the checks, the SRAM layout.
 add_library(stereovp_board_config STATIC config.cpp board_config.cpp)
@@ -23,6 +24,8 @@ target_compile_options(stereovp_board_config PRIVATE ${STEREOVP_WARNINGS})
 add_library(stereovp_board STATIC
   board.cpp
   board_report.cpp
+  board_trace.cpp
+  firmware_trace.cpp
   board_firmware.cpp
   de2_70.cpp
   direct_control.cpp
@@ -34,7 +37,7 @@ target_include_directories(stereovp_board PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(stereovp_board PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp_board PUBLIC stereovp_board_config stereovp_golden nlohmann_json::nlohmann_json
   stereovp_camera_sc stereovp_memctrl_tlm stereovp_sram stereovp_vga_sc stereovp_pu_sc stereovp_systemc
-  stereovp_firmware stereovp_i2c)
+  stereovp_firmware stereovp_i2c stereovp_trace)
 # The register blocks of the firmware side, each in its block's room.
 target_link_libraries(stereovp_board PUBLIC stereovp_board_regs stereovp_camif_regs stereovp_i2c_regs
   stereovp_memctrl_regs stereovp_pu_regs stereovp_vga_regs stereovp_copy_engine)

@@ -14,6 +14,7 @@
 #include "board/torn_frames.h"
 #include "board_control.h"
 #include "board_report.h"
+#include "board_trace.h"
 #include "camera/image_source.h"
 #include "de2_70.h"
 #include "direct_control.h"
@@ -227,7 +228,8 @@ BoardResult report(De2_70& board, BoardControl& control, const BoardConfig& cfg,
 
 }  // namespace
 
-BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress) {
+BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress,
+                      const TraceRequest& trace) {
   const auto wall0 = std::chrono::steady_clock::now();
   configure_logging(cfg.log);
   Sources src = open_sources(cfg.input, golden::arch_spec(cfg.pu.arch));
@@ -242,6 +244,7 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
   control->attach(board, torn);
   Observers observers(board, *control, torn);
   observers.install();
+  std::unique_ptr<BoardTrace> tracer = trace.enabled() ? std::make_unique<BoardTrace>(trace, board, *control) : nullptr;
 
   Supervisor sup("supervisor");
   const bool tty = progress && ::isatty(2);
@@ -263,6 +266,7 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
   run.finished = control->completed();
   BoardResult res = report(board, *control, cfg, layout, run);
   res.disparity = observers.disparity();
+  if (tracer) tracer->write(now_ps());
   return res;
 }
 

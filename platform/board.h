@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "board_config.h"
+#include "trace_request.h"
 
 namespace stereovp::platform {
 
@@ -29,6 +30,8 @@ struct BoardResult {
 // cfg.input (files) or, when both are empty, the built-in scene. Writes nothing itself but the
 // VGA screenshots (vga_png_pattern; empty: none).
 // Throws InputError for inputs the board cannot take (sizes, sensor limits).
-BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress);
+// With trace.enabled(), the run's timeline and waveforms are written (board_trace.h) before it returns.
+BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress,
+                      const TraceRequest& trace = {});
 
 }  // namespace stereovp::platform

@@ -25,6 +25,8 @@
 
 namespace stereovp::platform {
 
+class FirmwareBoard;
+
 // Where disparity frame n lies in the SSRAM, for reading it back.
 struct DisparityFrame {
   uint32_t base = 0, words_per_line = 0, stride = 0, lines = 0;
@@ -67,6 +69,8 @@ class BoardControl {
   virtual std::optional<std::string> incomplete() const = 0;
   // The control's part of the result (firmware: its stats and exit).
   virtual void report(BoardResult& res) const = 0;
+  // The firmware side, for the trace (null without firmware).
+  virtual FirmwareBoard* firmware_board() { return nullptr; }
 };
 
 }  // namespace stereovp::platform

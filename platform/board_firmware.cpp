@@ -306,4 +306,9 @@ std::vector<std::string> FirmwareBoard::losses() const {
   return v;
 }
 
+FirmwareTraceTargets FirmwareBoard::trace_targets() {
+  Impl& m = *impl_;
+  return {m.runner.get(), &m.irq, {m.i2c[0].core.get(), m.i2c[1].core.get()}, &m.copy, m.p.ctrl};
+}
+
 }  // namespace stereovp::platform

@@ -28,6 +28,7 @@
 
 #include "camera/camera_module.h"
 #include "fifo/async_fifo.h"
+#include "firmware_trace.h"
 #include "golden/arch.h"
 #include "memctrl/memctrl.h"
 #include "pu/pu_module.h"
@@ -90,6 +91,8 @@ class FirmwareBoard {
   nlohmann::json stats() const;
   std::vector<std::string> losses() const;  // bus-visible losses of the firmware side
   bool failed() const;                       // the firmware did not return 0
+  // The parts a trace watches (firmware_trace.h).
+  FirmwareTraceTargets trace_targets();
 
  private:
   struct Impl;

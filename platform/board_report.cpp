@@ -69,13 +69,17 @@ json memory_json(De2_70& board, const SramLayout& layout, const json& ctrl) {
 
 }  // namespace
 
-json board_stats(De2_70& board, const BoardConfig& cfg, const SramLayout& layout, const RunFigures& run) {
-  json st;
+const char* stats_port_name(int p) {
   static const char* const kPortNames[mem::kPorts] = {"camera_left", "camera_right", "disparity", "spare_write",
                                                       "pu_left",     "pu_right",     "vga",       "spare_read"};
+  return kPortNames[p];
+}
+
+json board_stats(De2_70& board, const BoardConfig& cfg, const SramLayout& layout, const RunFigures& run) {
+  json st;
   // Per port: the controller's own export (words, bursts, MB/s, FIFO counters with first/last loss).
   const json ctrl = mem::controller_stats_json(board.engine(), run.simulated_s);
-  for (int p = 0; p < mem::kPorts; ++p) st["ports"][kPortNames[p]] = ctrl["ports"][size_t(p)];
+  for (int p = 0; p < mem::kPorts; ++p) st["ports"][stats_port_name(p)] = ctrl["ports"][size_t(p)];
   for (int c = 0; c < 2; ++c) st["cameras"][c == 0 ? "left" : "right"] =
         camera_json(board.camera(c), board.config().camera[size_t(c)].pixclk_hz, run.sources[size_t(c)]);
   const int W = board.config().pu.width, H = board.config().pu.height;

@@ -24,6 +24,9 @@ struct RunFigures {
   bool finished = false;               // the run did what it was asked (frames, or the firmware returned)
 };
 
+// The key of controller port p in stats.json's "ports" ("camera_left", ..., "spare_read").
+const char* stats_port_name(int p);
+
 nlohmann::json board_stats(De2_70& board, const BoardConfig& cfg, const SramLayout& layout, const RunFigures& run);
 
 // Losses the models count themselves: FIFO overflows and underflows, late read words (per port).

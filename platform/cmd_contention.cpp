@@ -15,6 +15,8 @@
 
 #include "commands.h"
 #include "golden/errors.h"
+#include "trace/writers.h"
+#include "trace_options.h"
 #include "traffic/line_schedule.h"
 
 namespace stereovp::cli {
@@ -31,6 +33,7 @@ struct ContentionOptions {
   unsigned max_burst = 0, fp_length = 0;
   bool find_min = false;
   std::vector<std::string> sets;
+  TraceCli trace;
 };
 
 bool same_kind(const nlohmann::json& def, const nlohmann::json& v) {
@@ -129,6 +132,9 @@ void run(const ContentionOptions& o, const CLI::App& sub) {
   c.fp_length = o.fp_length;
   c.validate();
   apply_sets(c, o.sets, sub);
+  platform::TraceRequest trace = trace_request(o.trace, {{"command", "contention"}});
+  if (trace.enabled() && (trace.options.groups & (trace::kMemctrl | trace::kFifos)) == 0)
+    throw InputError("--trace-tracks: the contention study has only the memctrl and fifos groups");
   nlohmann::json out;
   int status = 0;
   if (o.find_min) {
@@ -151,7 +157,19 @@ void run(const ContentionOptions& o, const CLI::App& sub) {
     // The bisection's grid is 0.1 MHz: report the grid value (43.3, not 43.300000000000004).
     out["min_clock_mhz"] = std::round(m.min_mhz * 10.0) / 10.0;
   }
-  const mem::ContentionResult r = mem::run_contention(c);
+  trace::Recorder rec(trace.options);
+  mem::ContentionObserver observe;
+  if (trace.enabled())
+    observe = [&rec](mem::Controller& ctrl, const std::array<mem::AsyncFifo*, mem::kPorts>& fifos) {
+      platform::trace_memory(rec, ctrl, fifos);
+    };
+  const mem::ContentionResult r = mem::run_contention(c, observe);
+  if (trace.enabled()) {
+    rec.other_data = trace.other_data;
+    rec.other_data["configuration"] = r.to_json()["config"];
+    if (!trace.timeline.empty()) trace::write_timeline(rec, trace.timeline);
+    if (!trace.vcd.empty()) trace::write_vcd(rec, trace.vcd);
+  }
   print_result(r);
   out["run"] = r.to_json();
   add_summary(out, r);
@@ -255,6 +273,7 @@ void add_contention_command(CLI::App& app) {
                 "bisect the lowest SRAM clock with no overflow/underflow (0.1 MHz), then run it");
   sub->add_option("--set", o->sets,
                   "configuration key=value of docs/platform.md (repeatable; keys: docs/contention.md)");
+  add_trace_options(*sub, o->trace);
   sub->footer("Example:\n  stereovp contention --policy request --sram-mhz 40 --frames 2 --json out/contention.json");
   sub->callback([o, sub] { run(*o, *sub); });
 }

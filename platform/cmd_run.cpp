@@ -18,6 +18,7 @@
 #include "golden/errors.h"
 #include "golden/image_io.h"
 #include "golden/image_writer.h"
+#include "trace_options.h"
 
 namespace stereovp::cli {
 
@@ -35,6 +36,7 @@ struct RunOptions {
   std::optional<std::string> core, firmware;
   std::vector<std::string> sets;
   bool quiet = false;
+  TraceCli trace;
 };
 
 void write_text(const std::filesystem::path& p, const std::string& text) {
@@ -70,6 +72,7 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
   cmd.add_option("--set", o.sets, "Configuration override key=value (repeatable; keys: docs/platform.md)")
       ->type_name("KEY=VALUE");
   cmd.add_flag("--quiet", o.quiet, "No summary on stdout");
+  add_trace_options(cmd, o.trace);
   cmd.footer(
       "Example:\n"
       "  stereovp run --arch 5 --core rtl --frames 2 --out out/run --set clocks.sram_mhz=40\n"
@@ -105,6 +108,7 @@ void add_run_command(CLI::App& app) {
         cfg["firmware"]["program"] = std::filesystem::absolute(program).lexically_normal().string();
     }
     const platform::BoardConfig board_cfg = platform::board_config(cfg);
+    const platform::TraceRequest trace = trace_request(o->trace, {{"command", "run"}, {"configuration", cfg}});
 
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -118,7 +122,7 @@ void add_run_command(CLI::App& app) {
     golden::ImageWriter png_writer;
     const golden::ScopedImageWriter install(png_writer);
     platform::BoardResult r =
-        platform::run_board(board_cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true);
+        platform::run_board(board_cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true, trace);
     for (size_t n = 0; n < r.disparity.size(); ++n) {
       char name[64];
       std::snprintf(name, sizeof name, "disparity_%04zu.png", n);

@@ -35,6 +35,7 @@ class FirmwareControl : public BoardControl {
   std::vector<std::string> losses() const override { return fw_->losses(); }
   std::optional<std::string> incomplete() const override { return std::nullopt; }  // exit 5 says it
   void report(BoardResult& res) const override;
+  FirmwareBoard* firmware_board() override { return fw_.get(); }
 
  private:
   const BoardConfig& cfg_;

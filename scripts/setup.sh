@@ -10,6 +10,7 @@ PACKAGES=(
   libsystemc-dev verilator yosys
   libopencv-dev libgtest-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib munge slurm-wlm
+  zlib1g-dev
   dpkg-dev file
 )
 
@@ -27,8 +28,9 @@ fi
 
 # The register map's generator tools (scripts/regmap/generate.sh and the regmap tests), pinned, in
 # the project's virtual environment .venv/. The build itself uses the committed generated files.
+# vcdvcd: the VCD reader of the trace tests (tests/trace/check_vcd.py).
 REGMAP_TOOLS=(systemrdl-compiler==1.33.0 peakrdl-cheader==1.1.0 peakrdl-markdown==1.0.3 peakrdl-ipxact==3.5.0
-  peakrdl-html==2.12.2)
+  peakrdl-html==2.12.2 vcdvcd==2.6.0)
 if ! .venv/bin/python - "${REGMAP_TOOLS[@]}" 2>/dev/null <<'EOF'
 import sys
 from importlib.metadata import version

@@ -87,6 +87,9 @@ void CameraModule::run_body() {
     ++stats_.frames_started;
     next_start_ = start + g.frame_pixclks;
     if (observer_) observer_(frame, clk_.edge(start), clk_.edge(start + uint64_t(g.height) * g.row_pixclks));
+    if (probe_)
+      probe_->frame({frame, clk_.edge(start), clk_.edge(start + uint64_t(g.height) * g.row_pixclks), "undecided", start,
+                     g.row_pixclks, uint64_t(g.width), g.height, clk_.hz, clk_.phase_ps});
     const int lines = g.height / 2;
     // No word of a frame comes before its first B/G2 row: the FIFO may look that far already.
     const uint64_t first_word = CameraInterface::word_edge(start + g.row_pixclks, 0, g.width / 2);
@@ -96,6 +99,10 @@ void CameraModule::run_body() {
     wait_until(t_start);
     while (controller_time_ && controller_time_() < t_start) wait(sc_core::sc_time(1, sc_core::SC_US));
     const Skip skip = gate_(frame, t_start);
+    if (probe_) {
+      static const char* const kOutcome[] = {"captured", "dropped", "skipped", "bad_config"};
+      probe_->decided(frame, kOutcome[int(skip)]);
+    }
     if (skip == Skip::kNone) {
       D5mSensor::check_source_fits(g, cfg_.sensor, source_.size());
       const cv::Mat& img = source_.frame(frame);

@@ -21,6 +21,7 @@
 #include "fifo/async_fifo.h"
 #include "fifo/schedule.h"
 #include "time/time.h"
+#include "trace/probe.h"
 
 namespace stereovp::camera {
 
@@ -70,6 +71,8 @@ class CameraModule : public sc_core::sc_module {
   // Takes in the FIFO outcomes seen so far (per-frame loss accounting), then reports.
   const CameraStats& stats();
   const D5mGeometry& geometry() const { return sensor_.frame_geometry(); }
+  // Trace (docs/observability.md): each frame and its outcome are reported; null = off.
+  void set_probe(trace::CameraProbe* p) { probe_ = p; }
 
  private:
   void run();  // the SC_THREAD: run_body() keeping an InputError (golden/errors.h)
@@ -90,6 +93,7 @@ class CameraModule : public sc_core::sc_module {
   std::deque<std::pair<uint64_t, uint64_t>> frame_seq_;
   uint64_t pushed_ = 0, last_lossy_frame_ = ~0ull;
   CameraStats stats_;
+  trace::CameraProbe* probe_ = nullptr;
 };
 
 }  // namespace stereovp::camera

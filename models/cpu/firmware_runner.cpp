@@ -162,7 +162,9 @@ int FirmwareRunner::transport(tlm::tlm_command cmd, std::uint32_t addr, std::uin
   gp.set_dmi_allowed(false);
   gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
   sc_core::sc_time delay = qk_.get_local_time();
+  const ps_t issued = probe_ ? local_ps() : 0;
   socket->b_transport(gp, delay);
+  if (probe_) probe_->bus(issued, addr, cmd == tlm::TLM_WRITE_COMMAND, *data, gp.get_response_string());
   qk_.set(delay);
   if (qk_.need_sync()) sync();
   if (gp.is_response_error()) {
@@ -241,6 +243,7 @@ void FirmwareRunner::log(int level, const std::string& msg) {
   char t[32];
   std::snprintf(t, sizeof t, "[%.3f us] ", static_cast<double>(local_ps()) / 1e6);
   if (cfg_.log) cfg_.log(level, t + msg);
+  if (probe_) probe_->log(local_ps(), level, msg);
 }
 
 }  // namespace stereovp::cpu

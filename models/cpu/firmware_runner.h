@@ -31,6 +31,7 @@
 
 #include "irq/irq_controller.h"
 #include "time/time.h"
+#include "trace/probe.h"
 
 namespace stereovp::cpu {
 
@@ -72,6 +73,8 @@ class FirmwareRunner : public sc_core::sc_module {
     std::uint64_t errors_logged = 0;
   };
   const Stats& stats() const { return stats_; }
+  // Trace (docs/observability.md): bus accesses and log lines are reported; null = off.
+  void set_probe(trace::FirmwareProbe* p) { probe_ = p; }
 
   // The HAL back end (sw/hal/hal_vp.cpp) calls these on the runner whose thread is running.
   static FirmwareRunner* current();
@@ -129,6 +132,7 @@ class FirmwareRunner : public sc_core::sc_module {
   std::condition_variable wd_cv_;
   bool wd_stop_ = false;
   std::thread watchdog_;
+  trace::FirmwareProbe* probe_ = nullptr;
 };
 
 }  // namespace stereovp::cpu

@@ -124,6 +124,7 @@ void AsyncFifo::accept(std::uint64_t k, ps_t t, std::uint32_t in, std::uint32_t*
   }
   log_[0].newest = log_[1].newest = std::max(log_[0].newest, t);
   maybe_gc();
+  if (probe_) probe_->accepted(static_cast<trace::FifoProbe::Side>(S), t);
 }
 
 void AsyncFifo::gc_logs() {
@@ -214,6 +215,7 @@ bool AsyncFifo::run_attached(ps_t t_limit, std::uint64_t want) {
       x.next_ps = edge(S, x.next);
     } else {
       (S == kWrite ? stats_.overflow : stats_.underflow).add(te);
+      if (probe_) probe_->lost(static_cast<trace::FifoProbe::Side>(S), te);
       sched->outcome(x.seq, x.next, false, 0);
       ++x.seq;
       x.min_edge = x.next + 1;
@@ -251,6 +253,7 @@ bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
   last_direct_ps_[kWrite] = t;
   if (flag_after<kWrite>(static_cast<std::int64_t>(k) - 1)) {
     stats_.overflow.add(t);
+    if (probe_) probe_->lost(trace::FifoProbe::kWrite, t);
     return false;
   }
   accept<kWrite>(k, t, data, nullptr);
@@ -278,6 +281,7 @@ bool AsyncFifo::read_edge(std::uint64_t i, std::uint32_t* data) {
   const ps_t t = direct_read_ps(i);
   if (flag_after<kRead>(static_cast<std::int64_t>(i) - 1)) {
     stats_.underflow.add(t);
+    if (probe_) probe_->lost(trace::FifoProbe::kRead, t);
     return false;
   }
   accept<kRead>(i, t, 0, data);

@@ -23,6 +23,7 @@
 
 #include "fifo/clock.h"
 #include "fifo/schedule.h"
+#include "trace/probe.h"
 
 namespace stereovp::mem {
 
@@ -102,6 +103,8 @@ class AsyncFifo {
   std::uint64_t count_before(Side s, ps_t t) const { return log_[s].count_lt(t); }
   std::uint32_t word(std::uint64_t n) const { return mem_[n & dmask_]; }
   ps_t last_direct_ps(Side s) const { return last_direct_ps_[s]; }
+  // Trace (docs/observability.md): every accepted and lost access is reported; null = off.
+  void set_probe(trace::FifoProbe* p) { probe_ = p; }
 
  private:
   // Accepted-access times in order: a vector with a moving front (contiguous for the searches
@@ -211,6 +214,7 @@ class AsyncFifo {
   std::int64_t last_direct_edge_[2] = {-1, -1};
   std::int64_t last_edge_[2] = {-1, -1};  // edge of each side's last accepted access
   FifoStats stats_;
+  trace::FifoProbe* probe_ = nullptr;
 };
 
 }  // namespace stereovp::mem

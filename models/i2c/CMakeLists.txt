@@ -6,7 +6,7 @@ add_library(stereovp_i2c STATIC
   i2c_master.cpp
 )
 target_include_directories(stereovp_i2c PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(stereovp_i2c PUBLIC stereovp_camera stereovp_time stereovp_regmap_headers)
+target_link_libraries(stereovp_i2c PUBLIC stereovp_camera stereovp_time stereovp_regmap_headers stereovp_trace_probe)
 target_compile_options(stereovp_i2c PRIVATE ${STEREOVP_WARNINGS})
 
 # The I2C master's register block (MMIO, register-map type "i2c") over the core above.

@@ -100,6 +100,7 @@ void I2cMasterCore::write_cmd(uint32_t v, ps_t t) {
     if (do_read) byte = bus_.read_byte(master_ack);
     if (sto) bus_.stop();
   }
+  if (probe_ && !overspeed) probe_->command(t, t + dur, sta, sto, do_write, do_read, do_write ? uint8_t(txr_) : byte, do_write ? ack : master_ack);
 
   pending_ = true;
   busy_until_ = t + dur;

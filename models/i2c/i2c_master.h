@@ -38,6 +38,7 @@
 
 #include "regmap_gen.h"
 #include "time/time.h"
+#include "trace/probe.h"
 
 namespace stereovp::i2c {
 
@@ -94,6 +95,8 @@ class I2cMasterCore {
 
   ps_t busy_until() const { return busy_until_; }  // end of the last accepted command
   void set_irq(std::function<void(ps_t when)> irq) { irq_ = std::move(irq); }
+  // Trace (docs/observability.md): each command on the bus is reported; null = off.
+  void set_probe(trace::I2cProbe* p) { probe_ = p; }
 
   double scl_hz() const;           // f_SCL of the current PRESCALE
   ps_t scl_period_ps() const;      // T of the current PRESCALE, rounded
@@ -128,6 +131,7 @@ class I2cMasterCore {
   bool busy_falls_ = false;
 
   std::function<void(ps_t)> irq_;
+  trace::I2cProbe* probe_ = nullptr;
   Counters counters_;
 };
 

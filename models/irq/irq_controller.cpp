@@ -25,6 +25,7 @@ IrqController::IrqController(sc_core::sc_module_name name)
   });
   block_.reg("ACK").on_write([this](std::uint32_t v, std::uint32_t, ps_t t) {
     apply_until(t);
+    if (probe_ && (pending_ & v)) probe_->acked(pending_ & v, t);
     pending_ &= ~v;
     overrun_ &= ~v;
     return true;
@@ -47,6 +48,7 @@ void IrqController::apply_until(ps_t t) {
 
 void IrqController::raise(int line, ps_t t) {
   ++stats_.raised.at(static_cast<std::size_t>(line));
+  if (probe_) probe_->raised(line, t);
   scheduled_.emplace(t, line);
   const ps_t now = now_ps();
   if (t > now) event_.notify(timing::sc_ps(t - now));

@@ -17,6 +17,7 @@
 
 #include "bus/register.h"
 #include "time/time.h"
+#include "trace/probe.h"
 
 namespace stereovp::irq {
 
@@ -54,6 +55,8 @@ class IrqController : public sc_core::sc_module {
     std::array<std::uint64_t, kLines> raised{}, overruns{};
   };
   const Stats& stats() const { return stats_; }
+  // Trace (docs/observability.md): raised and acknowledged lines are reported; null = off.
+  void set_probe(trace::IrqProbe* p) { probe_ = p; }
 
  private:
   void apply_until(ps_t t);
@@ -64,6 +67,7 @@ class IrqController : public sc_core::sc_module {
   std::array<std::function<ps_t()>, kLines> predict_{};
   sc_core::sc_event event_;
   Stats stats_;
+  trace::IrqProbe* probe_ = nullptr;
 };
 
 }  // namespace stereovp::irq

@@ -149,6 +149,7 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
   BurstRecord r;
   r.port = p;
   r.start_cycle = c + 1;
+  std::uint32_t first_addr = 0, first_frame = 0;  // for the trace
   if (!is_read_port(p)) {
     // CHECK (c) -> PREWRITE (c+1, rinc asserted) -> WRITE cycles e = c+2.. : the word popped at
     // edge e is written to the SRAM in cycle e; continue while not empty (w_stop = rempty).
@@ -160,7 +161,9 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
       else if (!f->read_edge(e, &d)) throw std::logic_error("memctrl: popped an empty FIFO on " + port_name(p));
       frame_base(p);
       const std::uint32_t fr = g.frame();
-      mem_->write_word(p, g.next(), d, fr, e);
+      const std::uint32_t addr = g.next();
+      if (r.words == 0) first_addr = addr, first_frame = fr;
+      mem_->write_word(p, addr, d, fr, e);
       if (g.frame() != fr && hooks_[static_cast<std::size_t>(p)].frame_written)
         hooks_[static_cast<std::size_t>(p)].frame_written(fr, e);
       ++r.words;
@@ -196,6 +199,7 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
       frame_base(p);
       const std::uint32_t fr = g.frame();
       const std::uint32_t addr = g.next();
+      if (r.words == 0) first_addr = addr, first_frame = fr;
       pend.push_back({a + 3, mem_->read_word(p, addr, a)});
       if (hooks_[static_cast<std::size_t>(p)].word_read) hooks_[static_cast<std::size_t>(p)].word_read(addr, fr, a);
       ++r.words;
@@ -217,7 +221,31 @@ BurstRecord Controller::serve(int p, std::uint64_t c, std::uint64_t* next_decisi
   }
   mem_->burst_done(p, is_read_port(p), r.start_cycle, r.words);
   account(r);
+  if (probe_) report_burst(r, first_addr, first_frame);
   return r;
+}
+
+void Controller::report_burst(const BurstRecord& r, std::uint32_t first_addr, std::uint32_t frame) const {
+  trace::BurstInfo b;
+  b.port = r.port;
+  b.start_cycle = r.start_cycle;
+  b.cycles = r.cycles();
+  b.words = r.words;
+  b.late = r.late;
+  b.first_ps = clk_.edge(r.start_cycle);
+  b.last_ps = clk_.edge(r.start_cycle + b.cycles - 1);
+  b.first_addr = first_addr;
+  b.frame = frame;
+  probe_->burst(b);
+}
+
+void Controller::report_idle(std::size_t pos, std::uint64_t visits) const {
+  const std::size_t N = cfg_.visit_order.size();
+  std::array<std::uint64_t, kPorts> n{};
+  for (std::size_t k = 0; k < N; ++k)  // the k-th position after pos is visited ceil((visits - k) / N) times
+    if (visits > k) n[static_cast<std::size_t>(cfg_.visit_order[(pos + k) % N])] += (visits - k + N - 1) / N;
+  for (int p = 0; p < kPorts; ++p)
+    if (n[static_cast<std::size_t>(p)]) probe_->idle_visits(p, n[static_cast<std::size_t>(p)]);
 }
 
 Controller::Step Controller::step(std::uint64_t limit) {
@@ -253,6 +281,7 @@ Controller::Step Controller::step(std::uint64_t limit) {
           best_pos = j;
         }
       }
+      if (probe_) report_idle(pos_, (best == kNever ? std::max(limit, c + 1) : best) - c);
       if (best == kNever) {
         const std::uint64_t target = std::max(limit, c + 1);
         pos_ = (pos_ + (target - c)) % N;

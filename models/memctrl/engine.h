@@ -14,6 +14,7 @@
 
 #include "fifo/async_fifo.h"
 #include "memctrl/config.h"
+#include "trace/probe.h"
 
 namespace stereovp::mem {
 
@@ -95,6 +96,8 @@ class Controller {
   std::vector<BurstRecord> bursts;
   AsyncFifo* fifo(int p) const { return fifos_[p]; }
   const AddrGen& addr_gen(int p) const { return gen_[p]; }
+  // Trace (docs/observability.md): each burst and the idle visits are reported; null = off.
+  void set_probe(trace::ControllerProbe* p) { probe_ = p; }
 
  private:
   bool has_work(int p, std::uint64_t x);
@@ -105,6 +108,8 @@ class Controller {
   BurstRecord serve(int p, std::uint64_t c, std::uint64_t* next_decision);
   std::uint64_t max_words(int p) const;
   void account(const BurstRecord& r);
+  void report_burst(const BurstRecord& r, std::uint32_t first_addr, std::uint32_t frame) const;
+  void report_idle(std::size_t pos, std::uint64_t visits) const;  // visits from visit_order[pos] on
 
   CtrlConfig cfg_;
   EdgeCalc clk_;  // cfg_.clk (never reconfigured)
@@ -116,6 +121,7 @@ class Controller {
   unsigned depth_ = 32;
   std::uint64_t cycle_ = 0, busy_ = 0, decisions_ = 0;
   std::size_t pos_ = 0;  // self-initiating: index into visit_order of the port checked at cycle_
+  trace::ControllerProbe* probe_ = nullptr;
 };
 
 }  // namespace stereovp::mem

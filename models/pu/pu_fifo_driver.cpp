@@ -168,6 +168,7 @@ void PuFifoDriver::cycle() {
   in_.r_empty = empty_at(right_, r_reads_, c, r_writes_seen_);
   in_.o_full = full_at(out_, o_writes_, c, o_reads_seen_);
   const EdgeResult r = step_core(c, running_);
+  if (probe_) report_stall(c);
   if (r.out.busy) ++busy_cycles_;
   if (start_high_) {  // the core sampled start at this edge
     in_.start = false;
@@ -188,7 +189,16 @@ void PuFifoDriver::finish_frame(const PuFrameRecord& r) {
   running_ = false;
   stall_total_ += r.stall_cycles;
   frames_.push_back(r);
+  if (probe_)
+    probe_->frame(r.index, edge_.edge(r.start_edge), edge_.edge(r.done_edge), r.done_edge - r.start_edge + 1, r.stall_cycles);
   if (frame_done_) frame_done_(r);
+}
+
+// Stalls happen only at edges evaluated one by one (a run-ahead edge is settled: never a stall).
+void PuFifoDriver::report_stall(uint64_t c) {
+  const uint32_t n = core_->outputs().stall_count;
+  if (n > probe_stalls_) probe_->stall(edge_.edge(c), edge_.edge(c + 1));
+  probe_stalls_ = n;
 }
 
 // Settled flags for run-ahead: against the controller's accesses made so far (a lower bound of

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "trace/probe.h"
 #include "fifo/async_fifo.h"
 #include "time/time.h"
 #include "pu/pu_core.h"
@@ -76,6 +77,8 @@ class PuFifoDriver {
   uint64_t frames_started() const { return started_ + (start_high_ ? 1 : 0); }
   // Called once per finished frame, in the PU's time order.
   void on_frame_done(std::function<void(const PuFrameRecord&)> f) { frame_done_ = std::move(f); }
+  // Trace (docs/observability.md): frames and stall cycles are reported; null = off.
+  void set_probe(trace::PuProbe* p) { probe_ = p; }
   // Stop starting frames after this many (0 = no limit).
   void set_frame_limit(uint64_t n) { frame_limit_ = n; }
 
@@ -149,6 +152,9 @@ class PuFifoDriver {
   uint64_t started_ = 0, busy_cycles_ = 0, stall_total_ = 0;
   PuFrameRecord current_;
   std::vector<PuFrameRecord> frames_;
+  trace::PuProbe* probe_ = nullptr;
+  uint32_t probe_stalls_ = 0;  // the core's stall counter after the last traced edge
+  void report_stall(uint64_t c);
 };
 
 }  // namespace stereovp::pu

@@ -185,7 +185,7 @@ PortResult port_result(const PortDef& d, const AsyncFifo& f, const PatternSchedu
 
 }  // namespace
 
-ContentionResult run_contention(const ContentionConfig& cfg) {
+ContentionResult run_contention(const ContentionConfig& cfg, const ContentionObserver& observe) {
   cfg.validate();
   const auto wall0 = std::chrono::steady_clock::now();
   const Traffic tr = make_traffic(cfg);
@@ -201,6 +201,7 @@ ContentionResult run_contention(const ContentionConfig& cfg) {
   SramArray mem(false);
   ArrayBackend backend(mem);
   Controller ctrl(cc, m.fifos, &backend);
+  if (observe) observe(ctrl, m.fifos);
   ctrl.run(tr.sram.at_or_after(tr.t_end));
   const ps_t t_final = tr.sram.edge(ctrl.cycle());
   for (auto& f : m.own) f->advance_attached_to(tr.t_run + 1);

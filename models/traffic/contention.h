@@ -5,6 +5,7 @@
 // process. Conservation is checked for every port in every run.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,11 @@ struct ContentionResult {
   nlohmann::json to_json() const;
 };
 
-ContentionResult run_contention(const ContentionConfig& cfg);
+// observe: called with the controller and its port FIFOs before the run (the trace's probes).
+class Controller;
+class AsyncFifo;
+using ContentionObserver = std::function<void(Controller&, const std::array<AsyncFifo*, kPorts>&)>;
+ContentionResult run_contention(const ContentionConfig& cfg, const ContentionObserver& observe = {});
 
 struct MinClockResult {
   double min_mhz = 0;   // lowest clean SRAM clock found (0.1 MHz resolution)

@@ -234,6 +234,7 @@ void VgaScanout::record_underflow(std::uint8_t* p, std::uint64_t edge) {
   else
     ++stats_.underflow_positions_dropped;
   ++frame_underflows_;
+  if (probe_) probe_->underflow(u.frame, u.pixel, u.line, u.time_ps);
 }
 
 void VgaScanout::outcome(std::uint64_t /*seq*/, std::uint64_t edge, bool accepted, std::uint32_t word) {

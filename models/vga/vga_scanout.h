@@ -25,6 +25,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <opencv2/core.hpp>
 
+#include "trace/probe.h"
 #include "fifo/async_fifo.h"
 #include "fifo/schedule.h"
 #include "vga/vga_timing.h"
@@ -130,6 +131,8 @@ class VgaScanout : public mem::SideSchedule {
   // or the last completed frame. InputError if neither (the frame was not asked for).
   void write_png(const std::string& path, std::uint64_t f);
   // Called once per completed frame, after its capture is taken (the SystemC wrapper notifies).
+  // Trace (docs/observability.md): each underflow is reported; null = off.
+  void set_probe(trace::VgaProbe* p) { probe_ = p; }
   void set_frame_callback(std::function<void(std::uint64_t frame)> cb) { on_frame_ = std::move(cb); }
 
   const ScanoutStats& stats() const { return stats_; }
@@ -168,6 +171,7 @@ class VgaScanout : public mem::SideSchedule {
   // With cfg_.frames != 0 (asked at every request): edge(frames, 0, 0), last_word_edge(frames - 1).
   std::uint64_t end_edge_ = 0, last_read_edge_ = 0;
   std::uint64_t frame_underflows_ = 0;
+  trace::VgaProbe* probe_ = nullptr;
   cv::Mat raw_, lost_;              // frame being scanned
   std::uint8_t* raw_word_ = nullptr;  // raw_ bytes of the next outcome's word (set at each frame start)
   cv::Mat last_raw_, last_lost_;    // last completed frame

@@ -1,0 +1,161 @@
+// stereovp run --trace / --vcd end to end: the timeline read back agrees with stats.json (bursts
+// per port, the occupancy counter's maximum = high_water, overflow instants = the overflow count,
+// PU frame slices with their cycles, camera frames), a lossy run shows its first loss at
+// first_us, a window is respected, and bad trace options fail cleanly before anything is written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include "json_file.h"
+#include "run_command.h"
+#include "shared_data.h"
+#include "trace_file.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using stereovp::testing::load_json;
+using stereovp::testing::load_trace;
+using stereovp::testing::run_command;
+using stereovp::testing::us;
+
+namespace {
+
+fs::path scratch(const std::string& name) { return stereovp::testing::scratch_dir("stereovp_trace", name); }
+std::string bin() { return stereovp::testing::stereovp_binary().string(); }
+
+struct Traced {
+  json stats, trace;
+};
+
+Traced run(const fs::path& dir, const std::string& args, const std::string& trace_name = "trace.json.gz") {
+  const auto r = run_command(bin() + " run --quiet --out " + (dir / "out").string() + " --trace " +
+                                 (dir / trace_name).string() + " " + args,
+                             dir);
+  EXPECT_TRUE(r.status == 0 || r.status == 4) << r.err;
+  return {load_json(dir / "out" / "stats.json"), load_trace(dir / trace_name)};
+}
+
+std::vector<json> events(const json& t, const std::string& ph, int pid, const std::string& cat = "") {
+  std::vector<json> v;
+  for (const json& e : t["traceEvents"])
+    if (e["ph"] == ph && e["pid"] == pid && (cat.empty() || e.value("cat", "") == cat)) v.push_back(e);
+  return v;
+}
+
+// The whole run against stats.json, port by port and frame by frame.
+void expect_matches_stats(const Traced& r) {
+  const json& ports = r.stats["ports"];
+  std::map<int, std::string> name;
+  for (const json& m : events(r.trace, "M", 1))
+    if (m["name"] == "thread_name") name[m["tid"].get<int>()] = m["args"]["name"];
+  std::map<std::string, std::uint64_t> bursts;
+  for (const json& b : events(r.trace, "X", 1, "burst")) {
+    ++bursts[name.at(b["tid"].get<int>())];
+    EXPECT_GT(us(b["dur"]), 0.0);
+  }
+  std::map<std::string, unsigned> level_max;
+  std::map<std::string, std::uint64_t> overflows, underflows;
+  for (const json& c : events(r.trace, "C", 2, "fifo")) {
+    const std::string n = c["name"];
+    level_max[n] = std::max(level_max[n], c["args"]["words"].get<unsigned>());
+  }
+  for (const json& i : events(r.trace, "i", 2, "fifo")) {
+    const std::string n = i["name"];
+    if (n.find(" overflow") != std::string::npos) ++overflows[n.substr(0, n.find(' '))];
+    if (n.find(" underflow") != std::string::npos) ++underflows[n.substr(0, n.find(' '))];
+  }
+  for (const auto& [port, s] : ports.items()) {
+    if (!s["bound"].get<bool>()) continue;
+    SCOPED_TRACE(port);
+    EXPECT_EQ(bursts[port], s["bursts"].get<std::uint64_t>());
+    EXPECT_EQ(level_max[port], s["fifo"]["high_water"].get<unsigned>());
+    EXPECT_EQ(overflows[port], s["fifo"]["overflow"]["count"].get<std::uint64_t>());
+    EXPECT_EQ(underflows[port], s["fifo"]["underflow"]["count"].get<std::uint64_t>());
+    EXPECT_EQ(r.trace["otherData"]["fifos"][port]["high_water"], s["fifo"]["high_water"]);
+  }
+  const std::vector<json> pu = events(r.trace, "X", 4, "pu");
+  ASSERT_EQ(pu.size(), r.stats["pu"]["frames"].get<std::size_t>());
+  for (std::size_t n = 0; n < pu.size(); ++n) {
+    const json& f = r.stats["pu"]["per_frame"][n];
+    EXPECT_EQ(pu[n]["args"]["cycles"], f["cycles"]);
+    EXPECT_EQ(pu[n]["args"]["stalls"], f["stall_cycles"]);
+    EXPECT_NEAR(us(pu[n]["ts"]), f["start_us"].get<double>(), 0.05);
+  }
+  std::uint64_t stall_cycles = 0;
+  for (const json& s : events(r.trace, "X", 4, "pu_stall")) stall_cycles += s["args"]["cycles"].get<std::uint64_t>();
+  EXPECT_EQ(stall_cycles, r.stats["pu"]["stall_cycles"].get<std::uint64_t>());
+  for (int c = 0; c < 2; ++c) {
+    std::uint64_t started = 0, captured = 0;
+    for (const json& f : events(r.trace, "X", 3, "camera"))
+      if (f["tid"] == c) ++started, captured += f["args"]["outcome"] == "captured";
+    const json& cs = r.stats["cameras"][c == 0 ? "left" : "right"];
+    EXPECT_EQ(started, cs["frames_started"].get<std::uint64_t>());
+    EXPECT_EQ(captured, cs["frames_captured"].get<std::uint64_t>());
+  }
+  EXPECT_EQ(events(r.trace, "X", 5, "vga").size(), r.stats["vga"]["frames_shown"].get<std::size_t>());
+  EXPECT_EQ(events(r.trace, "i", 5, "vga").size(), r.stats["vga"]["underflows"].get<std::size_t>());
+}
+
+TEST(TraceRun, DefaultRunAgreesWithStats) {
+  const fs::path d = scratch("default");
+  const Traced r = run(d, "--frames 2");
+  EXPECT_EQ(r.trace["displayTimeUnit"], "ns");
+  EXPECT_EQ(r.trace["otherData"]["configuration"]["frames"], 2);
+  expect_matches_stats(r);
+  fs::remove_all(d);
+}
+
+TEST(TraceRun, LossyRunShowsItsFirstLossAtFirstUs) {
+  const fs::path d = scratch("lossy");
+  const Traced r = run(d, "--frames 1 --set clocks.sram_mhz=38", "trace.json");
+  expect_matches_stats(r);
+  const json& cam = r.stats["ports"]["camera_left"]["fifo"]["overflow"];
+  ASSERT_GT(cam["count"].get<std::uint64_t>(), 0u);
+  double first = 1e30;
+  for (const json& i : events(r.trace, "i", 2, "fifo"))
+    if (i["name"] == "camera_left overflow") first = std::min(first, us(i["ts"]));
+  EXPECT_NEAR(first, cam["first_us"].get<double>(), 0.006);
+  fs::remove_all(d);
+}
+
+TEST(TraceRun, WindowKeepsOnlyItsEvents) {
+  const fs::path d = scratch("window");
+  const Traced r = run(d, "--frames 1 --trace-window 25ms:27.5ms --trace-tracks memctrl,fifos,pu");
+  const double t0 = 25000, t1 = 27500;
+  std::map<std::string, double> first_counter;
+  std::size_t n = 0;
+  for (const json& e : r.trace["traceEvents"]) {
+    if (e["ph"] == "M") continue;
+    ++n;
+    EXPECT_GE(us(e["ts"]), t0);
+    EXPECT_LE(us(e["ts"]) + (e.contains("dur") ? us(e["dur"]) : 0.0), t1 + 1e-9);
+    EXPECT_TRUE(e["pid"] == 1 || e["pid"] == 2 || e["pid"] == 4) << e.dump();
+    if (e["ph"] == "C" && !first_counter.count(e["name"])) first_counter[e["name"]] = us(e["ts"]);
+  }
+  EXPECT_GT(n, 1000u);
+  for (const auto& [name, ts] : first_counter) EXPECT_EQ(ts, t0) << name;  // the value at T0 first
+  EXPECT_EQ(r.trace["otherData"]["window"]["t0_us"], "25000");
+  fs::remove_all(d);
+}
+
+TEST(TraceRun, BadTraceOptionsFailBeforeAnythingIsWritten) {
+  const fs::path d = scratch("bad");
+  const std::string out = (d / "out").string(), t = (d / "t.json").string();
+  for (const std::string& args : std::vector<std::string>{"--trace " + t + " --trace-window 2ms:1ms", "--trace " + t + " --trace-window 1:2ms",
+        "--trace " + t + " --trace-window 1ms", "--trace " + t + " --trace-tracks memctrl,bogus",
+        "--trace " + t + " --trace-detail words", "--trace /nonexistent/dir/t.json", "--vcd " + d.string(),
+        "--trace-window 1ms:2ms"}) {
+    SCOPED_TRACE(args);
+    const auto r = run_command(bin() + " run --quiet --frames 1 --out " + out + " " + args, d);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("stereovp: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(t));
+  }
+  fs::remove_all(d);
+}
+
+}  // namespace
