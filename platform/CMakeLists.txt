@@ -5,6 +5,7 @@ add_executable(stereovp
   cmd_match.cpp
   cmd_contention.cpp
   cmd_run.cpp
+  rtl_waveform.cpp
   cmd_sweep.cpp
   cmd_sweep_spec.cpp
   cmd_sweep_metrics.cpp

@@ -237,6 +237,8 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
   De2_70Config hw = de2_70_config(cfg, layout, src.size, vga_png_pattern);
   control->configure(hw);
   De2_70 board("board", hw, std::move(src.src));
+  if (!cfg.waveform.rtl_path.empty())
+    board.pu().open_waveform(cfg.waveform.rtl_path, cfg.waveform.from, cfg.waveform.to);
   board::TornFrameCheck torn(board.sram().array(), {port::kCamLeft, port::kCamRight}, platform_logger(),
                              control->handed_over());
   control->attach(board, torn);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "memctrl/config.h"
+#include "time/time.h"
 #include "vga/vga_scanout.h"
 
 namespace stereovp::platform {
@@ -69,6 +70,11 @@ struct BoardConfig {
     bool enabled() const { return !program.empty(); }
   } firmware;
   LogConfig log;
+  // Not a configuration key: from command-line flags (--vcd-rtl, --trace-window).
+  struct Waveform {
+    std::string rtl_path;  // the Verilated PU's internal signals (pu.core rtl); empty: none
+    timing::ps_t from = 0, to = timing::kNever;  // simulated-time window of the dump
+  } waveform;
 };
 
 // Reads and checks a resolved configuration. Throws InputError naming the key at fault (checked

@@ -31,6 +31,7 @@ struct MatchOptions {
   bool json = false;
   std::string impl = "golden";          // golden | rtl (the Verilated PU, issue 3)
   std::optional<uint64_t> stall_seed;   // rtl only: random empty/full stalls
+  std::string vcd_rtl;                  // rtl only: the core's internal signals (VerilatedVcdC)
 };
 
 golden::MatchParams resolve_params(const MatchOptions& o, std::string& label) {
@@ -111,6 +112,8 @@ void add_match_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--stall-seed", o->stall_seed, "With --impl rtl: inject random input-empty/output-full stalls")
       ->default_str("no stalls");
+  cmd->add_option("--vcd-rtl", o->vcd_rtl, "With --impl rtl: the Verilated core's internal signals as a VCD")
+      ->type_name("FILE.vcd");
   cmd->footer("Example:\n  stereovp match --left left.png --right right.png --arch 5 --out disp.png --display view.png "
               "--gt gt.png --mask-dir .");
   cmd->callback([o] {
@@ -134,8 +137,8 @@ void add_match_command(CLI::App& app) {
         throw InputError("image width " + std::to_string(left.cols) + " exceeds the RTL's MAX_WIDTH " +
                          std::to_string(pu::kPuMaxWidth));
       if (left.rows > 65535) throw InputError("image height " + std::to_string(left.rows) + " exceeds 65535");
-    } else if (o->stall_seed) {
-      throw InputError("--stall-seed needs --impl rtl");
+    } else if (o->stall_seed || !o->vcd_rtl.empty()) {
+      throw InputError(std::string(o->stall_seed ? "--stall-seed" : "--vcd-rtl") + " needs --impl rtl");
     }
     std::optional<golden::GroundTruth> gt;
     std::optional<golden::Masks> masks;
@@ -150,12 +153,13 @@ void add_match_command(CLI::App& app) {
     }
     golden::check_image_writable(o->out);
     if (!o->display.empty()) golden::check_image_writable(o->display);
+    if (!o->vcd_rtl.empty()) golden::check_writable(o->vcd_rtl);
 
     cv::Mat disparity(left.size(), CV_8UC1);
     const auto t0 = std::chrono::steady_clock::now();
     std::optional<pu::RtlFrameResult> rtl;
     if (o->impl == "rtl") {
-      rtl = pu::run_frame(*o->arch, left, right, params.threshold, o->stall_seed);
+      rtl = pu::run_frame(*o->arch, left, right, params.threshold, o->stall_seed, o->vcd_rtl);
       disparity = rtl->disparity;
     } else {
       golden::match(left.data, right.data, left.cols, left.rows, static_cast<std::ptrdiff_t>(left.step), params,

@@ -18,6 +18,7 @@
 #include "golden/errors.h"
 #include "golden/image_io.h"
 #include "golden/image_writer.h"
+#include "rtl_waveform.h"
 
 namespace stereovp::cli {
 
@@ -35,6 +36,7 @@ struct RunOptions {
   std::optional<std::string> core, firmware;
   std::vector<std::string> sets;
   bool quiet = false;
+  WaveformOptions waveform;
 };
 
 void write_text(const std::filesystem::path& p, const std::string& text) {
@@ -70,6 +72,7 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
   cmd.add_option("--set", o.sets, "Configuration override key=value (repeatable; keys: docs/platform.md)")
       ->type_name("KEY=VALUE");
   cmd.add_flag("--quiet", o.quiet, "No summary on stdout");
+  add_waveform_options(cmd, o.waveform);
   cmd.footer(
       "Example:\n"
       "  stereovp run --arch 5 --core rtl --frames 2 --out out/run --set clocks.sram_mhz=40\n"
@@ -104,7 +107,8 @@ void add_run_command(CLI::App& app) {
       if (platform::is_firmware_path(program))
         cfg["firmware"]["program"] = std::filesystem::absolute(program).lexically_normal().string();
     }
-    const platform::BoardConfig board_cfg = platform::board_config(cfg);
+    platform::BoardConfig board_cfg = platform::board_config(cfg);
+    board_cfg.waveform = resolve_waveform(o->waveform, board_cfg);
 
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -117,8 +121,10 @@ void add_run_command(CLI::App& app) {
     // thread; all are on disk, or the first write error thrown, before stats.json is written.
     golden::ImageWriter png_writer;
     const golden::ScopedImageWriter install(png_writer);
+    PartialOutput vcd_rtl(board_cfg.waveform.rtl_path);
     platform::BoardResult r =
         platform::run_board(board_cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true);
+    vcd_rtl.keep();
     for (size_t n = 0; n < r.disparity.size(); ++n) {
       char name[64];
       std::snprintf(name, sizeof name, "disparity_%04zu.png", n);

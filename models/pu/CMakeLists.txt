@@ -15,9 +15,6 @@ target_compile_options(stereovp_pu_model PRIVATE ${STEREOVP_WARNINGS})
 add_library(stereovp_pu_rtl STATIC pu_rtl_core.cpp pu_rtl_direct.cpp)
 target_link_libraries(stereovp_pu_rtl PUBLIC stereovp_pu_core stereovp_pu_verilated)
 target_compile_options(stereovp_pu_rtl PRIVATE ${STEREOVP_WARNINGS})
-if(STEREOVP_PU_TRACE)
-  target_compile_definitions(stereovp_pu_rtl PRIVATE STEREOVP_PU_TRACE=1)
-endif()
 # Verilator's runtime headers are not warning-clean under -Wextra.
 target_include_directories(stereovp_pu_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 

@@ -14,6 +14,7 @@
 #include <opencv2/core.hpp>
 
 #include "golden/arch.h"
+#include "time/time.h"
 
 namespace stereovp::pu {
 
@@ -29,6 +30,15 @@ struct PuInputs {
   bool r_empty = true;
   uint32_t r_rdata = 0;
   bool o_full = false;
+};
+
+// A waveform of the Verilated core's internal signals (--vcd-rtl; docs/rtl.md, "RTL waveform").
+struct WaveformRequest {
+  std::string path;           // written through Verilator's own VerilatedVcdC
+  timing::Clock clk;          // rising edge k at clk.edge(k), falling half a period later
+  uint64_t next_edge = 0;     // index of the edge the next clock() makes
+  timing::ps_t from = 0;      // only the edges in [from, to) are dumped
+  timing::ps_t to = timing::kNever;
 };
 
 struct PuOutputs {
@@ -59,10 +69,12 @@ class PuCore {
     return o;
   }
   virtual int arch() const = 0;
-  // Opt-in VCD tracing; only when the libraries were built with STEREOVP_PU_TRACE=ON.
-  virtual bool open_trace(const std::string& vcd_path) = 0;
+  // Starts dumping the internal signals; from then on every edge must be clocked (see
+  // idle_edges_are_noops). Throws std::runtime_error for a core without RTL (the model core) or
+  // a file that cannot be opened.
+  virtual void open_waveform(const WaveformRequest& w) = 0;
   // True if an edge with rst and start low while the core is not busy changes nothing that can
-  // be observed (registers, outputs, a trace): a driver may then leave such edges out.
+  // be observed (registers, outputs, a waveform): a driver may then leave such edges out.
   virtual bool idle_edges_are_noops() const = 0;
 };
 

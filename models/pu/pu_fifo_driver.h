@@ -79,6 +79,13 @@ class PuFifoDriver {
   // Stop starting frames after this many (0 = no limit).
   void set_frame_limit(uint64_t n) { frame_limit_ = n; }
 
+  // Dumps the Verilated core's internal signals at the edges in [from, to), from the next edge on
+  // (PuCore::open_waveform, --vcd-rtl). Until the window has passed every edge is clocked, the
+  // idle ones too; what the FIFOs and the board see is the same.
+  void open_waveform(const std::string& path, timing::ps_t from, timing::ps_t to) {
+    core_->open_waveform({path, cfg_.clk, sim_edge_, from, to});
+  }
+
   // Simulates as far as the controller's progress allows; returns the next unsimulated edge.
   uint64_t advance();
 

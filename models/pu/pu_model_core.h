@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,9 @@ class PuModelCore final : public PuCore {
   void clock() override;
   PuOutputs step(const PuInputs& in) override;  // the same, with outputs() and clock() inlined
   int arch() const override { return arch_; }
-  bool open_trace(const std::string&) override { return false; }  // nothing to trace: no RTL
+  void open_waveform(const WaveformRequest&) override {  // nothing to dump: no RTL
+    throw std::runtime_error("the model core has no RTL signals to dump (a waveform needs the rtl core)");
+  }
   // Not busy and no start: clock() changes no register (the stall count needs stepping or pend).
   bool idle_edges_are_noops() const override { return true; }
 

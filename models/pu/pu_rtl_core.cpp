@@ -5,9 +5,7 @@
 #include "Vpu_arch4.h"
 #include "Vpu_arch5.h"
 #include "verilated.h"
-#ifdef STEREOVP_PU_TRACE
 #include "verilated_vcd_c.h"
-#endif
 
 #include "pu/pu_rtl_core.h"
 
@@ -28,9 +26,7 @@ class PuCoreImpl final : public PuCore {
     m_->eval();
   }
   ~PuCoreImpl() override {
-#ifdef STEREOVP_PU_TRACE
-    if (tfp_) tfp_->close();
-#endif
+    close_waveform();
     m_->final();
   }
 
@@ -46,6 +42,7 @@ class PuCoreImpl final : public PuCore {
     m_->r_rdata = in.r_rdata;
     m_->o_full = in.o_full;
     m_->eval();
+    if (vcd_) dump_fall();  // clk low and the next edge's inputs: between two rising edges
   }
 
   PuOutputs outputs() const override {
@@ -62,21 +59,14 @@ class PuCoreImpl final : public PuCore {
   }
 
   void clock() override {
+    if (vcd_ && fall_pending_) settle_fall();  // two edges without set_inputs between them
     m_->clk = 1;
     m_->eval();
-#ifdef STEREOVP_PU_TRACE
-    if (tfp_) tfp_->dump(2 * ticks_ + 1);
-#endif
+    if (vcd_) dump_rise();
     // Back to clk low; the falling edge has no logic, so it is settled by the next set_inputs()
-    // (one eval per half cycle saved) unless a trace wants to see it.
+    // (one eval per half cycle saved), which also dumps it when a waveform is open.
     m_->clk = 0;
-#ifdef STEREOVP_PU_TRACE
-    if (tfp_) {
-      m_->eval();
-      tfp_->dump(2 * ticks_ + 2);
-    }
-#endif
-    ++ticks_;
+    ++edge_;
   }
 
   PuOutputs step(const PuInputs& in) override {  // PuCore::step without the virtual calls
@@ -91,35 +81,59 @@ class PuCoreImpl final : public PuCore {
   // stereo_pu.v: every register is written only under rst, init (start & ~busy), en (needs
   // stepping), push (l_rinc: needs en), or, in the sequencing block, stepping or pend (busy).
   // So with rst and start low and busy low an edge holds every register, and the outputs are
-  // registers or terms of stepping/pend; only a trace would show the edge.
-  bool idle_edges_are_noops() const override {
-#ifdef STEREOVP_PU_TRACE
-    if (tfp_) return false;
-#endif
-    return true;
-  }
+  // registers or terms of stepping/pend; only a waveform would show the edge (and it counts
+  // the edges it is given to know their times).
+  bool idle_edges_are_noops() const override { return !vcd_; }
 
-  bool open_trace(const std::string& vcd_path) override {
-#ifdef STEREOVP_PU_TRACE
+  void open_waveform(const WaveformRequest& w) override {
+    if (vcd_) throw std::logic_error("PU waveform already open");
     ctx_->traceEverOn(true);
-    tfp_ = std::make_unique<VerilatedVcdC>();
-    m_->trace(tfp_.get(), 99);
-    tfp_->open(vcd_path.c_str());
-    return true;
-#else
-    (void)vcd_path;
-    return false;
-#endif
+    auto vcd = std::make_unique<VerilatedVcdC>();
+    m_->trace(vcd.get(), 99);
+    vcd->set_time_unit("1ps");  // timing::ps_t, whatever the thread's context says
+    vcd->set_time_resolution("1ps");
+    vcd->open(w.path.c_str());
+    if (!vcd->isOpen()) throw std::runtime_error("cannot write the RTL waveform '" + w.path + "'");
+    vcd_ = std::move(vcd);
+    wave_ = w;
+    edge_ = w.next_edge;
+    fall_pending_ = false;
   }
 
  private:
+  // Rising edge edge_ at clk.edge(edge_); its falling edge half a period later. Verilator's
+  // first dump writes every signal's value: the window's start shows the state there.
+  void dump_rise() {
+    const timing::ps_t t = wave_.clk.edge(edge_);
+    if (t >= wave_.to) return close_waveform();  // past the window: tracing off for the rest of the run
+    if (t >= wave_.from) vcd_->dump(t);
+    fall_pending_ = true;
+  }
+  void dump_fall() {
+    if (!fall_pending_) return;
+    fall_pending_ = false;
+    const timing::ps_t rise = wave_.clk.edge(edge_ - 1);
+    const timing::ps_t t = rise + (wave_.clk.edge(edge_) - rise) / 2;
+    if (t >= wave_.from && t < wave_.to) vcd_->dump(t);
+  }
+  void settle_fall() {
+    m_->eval();
+    dump_fall();
+  }
+  void close_waveform() {
+    if (!vcd_) return;
+    if (fall_pending_) settle_fall();
+    vcd_->close();
+    vcd_.reset();
+  }
+
   int arch_;
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<V> m_;
-  uint64_t ticks_ = 0;
-#ifdef STEREOVP_PU_TRACE
-  std::unique_ptr<VerilatedVcdC> tfp_;
-#endif
+  uint64_t edge_ = 0;  // index of the next rising edge (counted only while a waveform is open)
+  std::unique_ptr<VerilatedVcdC> vcd_;
+  WaveformRequest wave_;
+  bool fall_pending_ = false;  // the last rising edge's falling half is not dumped yet
 };
 
 }  // namespace

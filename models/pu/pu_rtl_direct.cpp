@@ -14,7 +14,7 @@ void PuRtlDirect::reset(int n) {
   in_ = PuInputs{};
   in_.rst = true;
   core_->set_inputs(in_);
-  for (int i = 0; i < n; ++i) core_->clock();
+  for (int i = 0; i < n; ++i) core_->clock(), ++edges_;
   in_.rst = false;
   core_->set_inputs(in_);
   out_ = core_->outputs();
@@ -93,6 +93,7 @@ void PuRtlDirect::cycle() {
     out_words_.push_back(o.o_wdata);
   }
   core_->clock();
+  ++edges_;
   start_pending_ = false;
   ++cycles_;
   in_.start = false;
@@ -109,8 +110,9 @@ uint64_t PuRtlDirect::step(uint64_t n, bool until_done) {
 }
 
 RtlFrameResult run_frame(int arch, const cv::Mat& left, const cv::Mat& right, int threshold,
-                         std::optional<uint64_t> stall_seed) {
+                         std::optional<uint64_t> stall_seed, const std::string& vcd_path) {
   PuRtlDirect pu(arch);
+  if (!vcd_path.empty()) pu.core().open_waveform({vcd_path, timing::Clock::mhz(10.0), pu.edges()});
   if (stall_seed) {
     StallConfig cfg;
     cfg.seed = *stall_seed;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -30,6 +31,8 @@ class PuRtlDirect {
   ~PuRtlDirect();
 
   PuCore& core() { return *core_; }
+  // Clock edges since construction (reset included): the next edge's index for a waveform.
+  uint64_t edges() const { return edges_; }
   int arch() const { return core_->arch(); }
 
   // Synchronous reset for `cycles` cycles (also done once by the constructor).
@@ -60,6 +63,7 @@ class PuRtlDirect {
   size_t l_pos_ = 0, r_pos_ = 0;
   bool start_pending_ = false;
   uint64_t cycles_ = 0;
+  uint64_t edges_ = 0;
   uint64_t injected_ = 0;
   std::optional<StallConfig> stalls_;
   std::mt19937_64 rng_;
@@ -75,7 +79,8 @@ struct RtlFrameResult {
 
 // One frame through a fresh Verilated PU. left/right: CV_8UC1 (camera gray), same size,
 // 5 <= W <= 1024 (>= window), H >= window. stall_seed enables random empty/full stalls.
+// vcd_path: the core's internal signals as a VCD, edge k at k * 100 ns (the board's 10 MHz).
 RtlFrameResult run_frame(int arch, const cv::Mat& left_gray, const cv::Mat& right_gray, int threshold,
-                         std::optional<uint64_t> stall_seed = std::nullopt);
+                         std::optional<uint64_t> stall_seed = std::nullopt, const std::string& vcd_path = {});
 
 }  // namespace stereovp::pu

@@ -1,7 +1,7 @@
 # The disparity processing unit: one Verilated library per architecture of the thesis (Table 4.1).
 #   stereovp_pu_arch<N>  ->  class Vpu_arch<N> (header Vpu_arch<N>.h), top module pu_arch with ARCH = N
-# Single-threaded, no tracing (opt in with -DSTEREOVP_PU_TRACE=ON).
-option(STEREOVP_PU_TRACE "Verilate the PU with VCD tracing support" OFF)
+# Single-threaded, Verilated with VCD trace support: `--vcd-rtl` opens a VerilatedVcdC at run time
+# (docs/rtl.md, "RTL waveform"); with no trace open the model's cost is unchanged within 1 %.
 
 set(STEREOVP_PU_RTL
   ${CMAKE_CURRENT_SOURCE_DIR}/pu_arch.v
@@ -10,11 +10,6 @@ set(STEREOVP_PU_RTL
   ${CMAKE_CURRENT_SOURCE_DIR}/pu_cmp_node.v
 )
 set(STEREOVP_PU_RTL ${STEREOVP_PU_RTL} PARENT_SCOPE)
-
-set(_pu_trace)
-if(STEREOVP_PU_TRACE)
-  set(_pu_trace TRACE)
-endif()
 
 add_library(stereovp_pu_verilated INTERFACE)
 foreach(arch 1 2 3 4 5)
@@ -25,7 +20,7 @@ foreach(arch 1 2 3 4 5)
     TOP_MODULE pu_arch
     PREFIX Vpu_arch${arch}
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/Vpu_arch${arch}
-    ${_pu_trace}
+    TRACE
     VERILATOR_ARGS -GARCH=${arch} -O3 --x-assign fast --x-initial fast -Wall -Wno-fatal
     OPT_FAST -O3
     OPT_SLOW -O1
