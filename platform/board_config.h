@@ -73,7 +73,7 @@ struct BoardConfig {
   // Not a configuration key: from command-line flags (--vcd-rtl, --trace-window).
   struct Waveform {
     std::string rtl_path;  // the Verilated PU's internal signals (pu.core rtl); empty: none
-    timing::ps_t from = 0, to = timing::kNever;  // simulated-time window of the dump
+    timing::ps_t from = 0, to = timing::kNever;  // simulated-time window of the dump, both ends included
   } waveform;
 };
 

@@ -82,7 +82,7 @@ class Trace:
             fifo, _, kind = e["name"].rpartition(" ")
             self.losses[fifo].append((float(e["ts"]), kind, int(e.get("args", {}).get("lost", 0))))
         elif cat in ("camera", "vga") and ph == "X":
-            track = f"camera {e.get('tid', 0)}" if cat == "camera" else "vga"
+            track = (self.threads.get((e["pid"], e.get("tid", 0))) or f"camera {e.get('tid', 0)}") if cat == "camera" else "vga"
             a = e.get("args", {})
             self.frames[track].append((float(e["ts"]), float(e["dur"]), a.get("frame"), a.get("outcome", "captured")))
         elif cat == "pu" and ph == "X":
@@ -92,12 +92,13 @@ class Trace:
             self.stalls.append((float(e["ts"]), float(e["dur"])))
 
     def span(self, events):
-        w = self.other.get("window")
-        if isinstance(w, dict) and w.get("start_us") is not None and w.get("end_us") is not None:
-            return float(w["start_us"]), float(w["end_us"])
-        ts = [float(e["ts"]) + float(e.get("dur", 0)) for e in events if "ts" in e and e.get("ph") != "M"]
-        starts = [float(e["ts"]) for e in events if "ts" in e and e.get("ph") != "M"]
-        return (min(starts), max(ts)) if starts else (0.0, 1.0)
+        """The window of otherData (t0_us, t1_us; null: open), else the events' first to last time."""
+        w = self.other.get("window") if isinstance(self.other.get("window"), dict) else {}
+        times = [float(e["ts"]) for e in events if "ts" in e and e.get("ph") != "M"]
+        ends = [float(e["ts"]) + float(e.get("dur", 0)) for e in events if "ts" in e and e.get("ph") != "M"]
+        start = float(w["t0_us"]) if w.get("t0_us") is not None else min(times, default=0.0)
+        end = float(w["t1_us"]) if w.get("t1_us") is not None else max(ends, default=start + 1.0)
+        return start, max(end, start + 1e-3)
 
     def empty(self):
         return not (self.bursts or self.levels or self.frames or self.stalls)
@@ -197,8 +198,8 @@ def plot_bandwidth(trace, path):
         means.append(words.sum() * 4.0 / max(trace.end - trace.start, 1e-9))
     ax.set_xlabel("simulated time (ms)")
     ax.set_ylabel(f"MB/s (bins of {width_us:.0f} µs)")
-    ax.legend(fontsize=7, ncol=4)
-    ax.set_title("Bandwidth per controller port (words of its bursts, 4 bytes each)")
+    ax.legend(fontsize=7, ncol=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False)
+    fig.suptitle("Bandwidth per controller port (words of its bursts, 4 bytes each)")
     bar.barh(names, means, color="tab:blue")
     bar.set_xlabel("mean MB/s over the trace")
     for y, m in enumerate(means):

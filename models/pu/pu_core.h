@@ -37,7 +37,7 @@ struct WaveformRequest {
   std::string path;           // written through Verilator's own VerilatedVcdC
   timing::Clock clk;          // rising edge k at clk.edge(k), falling half a period later
   uint64_t next_edge = 0;     // index of the edge the next clock() makes
-  timing::ps_t from = 0;      // only the edges in [from, to) are dumped
+  timing::ps_t from = 0;      // only the edges in [from, to] are dumped
   timing::ps_t to = timing::kNever;
 };
 

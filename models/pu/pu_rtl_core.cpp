@@ -105,7 +105,7 @@ class PuCoreImpl final : public PuCore {
   // first dump writes every signal's value: the window's start shows the state there.
   void dump_rise() {
     const timing::ps_t t = wave_.clk.edge(edge_);
-    if (t >= wave_.to) return close_waveform();  // past the window: tracing off for the rest of the run
+    if (t > wave_.to) return close_waveform();  // past the window: tracing off for the rest of the run
     if (t >= wave_.from) vcd_->dump(t);
     fall_pending_ = true;
   }
@@ -114,7 +114,7 @@ class PuCoreImpl final : public PuCore {
     fall_pending_ = false;
     const timing::ps_t rise = wave_.clk.edge(edge_ - 1);
     const timing::ps_t t = rise + (wave_.clk.edge(edge_) - rise) / 2;
-    if (t >= wave_.from && t < wave_.to) vcd_->dump(t);
+    if (t >= wave_.from && t <= wave_.to) vcd_->dump(t);
   }
   void settle_fall() {
     m_->eval();

@@ -94,6 +94,37 @@ class HandMadeTrace(PlotChecks):
         self.assert_matches_stats(self.assert_plots(d, ["fifo_occupancy.png"]), stats, ["camera_left", "vga"])
 
 
+class RealRun(PlotChecks):
+    def test_lossy_run_with_a_trace(self):
+        # At 38 MHz the camera FIFOs overflow: the marks, the counts and the first loss against stats.json.
+        d = scratch("lossy")
+        r = stereovp("run", "--quiet", "--frames", "1", "--out", d, "--trace", os.path.join(d, "trace.json.gz"),
+                     "--set", "clocks.sram_mhz=38")
+        self.assertEqual(r.returncode, 4, r.stderr)
+        r = plot(d)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        summary = self.assert_plots(d, ["fifo_occupancy.png", "bandwidth.png", "pu_stalls.png", "frames.png"])
+        stats = json.loads(read(os.path.join(d, "stats.json")))
+        ports = [n for n, p in stats["ports"].items() if "fifo" in p]
+        self.assertEqual(len(ports), 6)
+        self.assert_matches_stats(summary, stats, ports)
+        left = stats["ports"]["camera_left"]["fifo"]["overflow"]
+        self.assertGreater(left["count"], 0)
+        self.assertAlmostEqual(summary["fifos"]["camera_left"]["first_loss_us"], left["first_us"], places=3)
+
+    def test_windowed_run(self):
+        d = scratch("window")
+        r = stereovp("run", "--quiet", "--frames", "1", "--out", d, "--trace", os.path.join(d, "t.json"),
+                     "--trace-window", "24ms:26ms")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = plot(d)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        summary = self.assert_plots(d, ["fifo_occupancy.png", "bandwidth.png", "frames.png"])
+        self.assertEqual(summary["span_us"], [24000.0, 26000.0])
+        self.assertGreater(summary["ports"]["pu_left"]["bursts"], 0)
+        self.assertLess(summary["ports"]["pu_left"]["bursts"], json.loads(read(os.path.join(d, "stats.json")))["ports"]["pu_left"]["bursts"])
+
+
 class BadInput(PlotChecks):
     def assert_refused(self, folder, *extra):
         r = plot(folder, *extra)

@@ -97,9 +97,9 @@ class BoardRun(unittest.TestCase):
         clk = signal(sig, "clk")
         times = [t for t, _ in clk]
         self.assertGreaterEqual(min(times), t0)
-        self.assertLess(max(times), t1)
+        self.assertLessEqual(max(times), t1)
         rises = [t for t, v in clk if v == 1]
-        self.assertEqual(len(rises), 520)  # every PU edge in the window, idle ones too
+        self.assertEqual(len(rises), 521)  # every PU edge in the window (both ends included), idle ones too
         self.assertTrue(all(t % PU_PERIOD_PS == 0 for t in rises))
         self.assertTrue(all(t % PU_PERIOD_PS == PU_PERIOD_PS // 2 for t, v in clk if v == 0 and t > min(times)))
         # busy rises at the edge that samples start: the frame's start_us in stats.json.
@@ -115,7 +115,7 @@ class BoardRun(unittest.TestCase):
             (["--vcd-rtl", os.path.join(d, "x.vcd")], "needs --core rtl"),
             (["--core", "rtl", "--vcd-rtl", os.path.join(d, "no", "such", "x.vcd")], "does not exist"),
             (["--core", "rtl", "--vcd-rtl", os.path.join(d, "x.vcd"), "--trace-window", "2ms:1ms"], "ends before it starts"),
-            (["--core", "rtl", "--vcd-rtl", os.path.join(d, "x.vcd"), "--trace-window", "1:2ms"], "with a unit"),
+            (["--core", "rtl", "--vcd-rtl", os.path.join(d, "x.vcd"), "--trace-window", "1:2ms"], "no unit"),
             (["--core", "rtl", "--vcd-rtl", os.path.join(d, "x.vcd"), "--trace-window", "1ms"], "T0:T1"),
         ]
         for args, message in cases:
