@@ -220,7 +220,10 @@ def plot_pu(trace, path):
     ax.set_ylim(0, 1)
     if trace.stalls:
         st = sorted(trace.stalls)
-        cum.step(to_ms([s for s, _ in st]), np.cumsum([d for _, d in st]), where="post", color="tab:red")
+        total = np.cumsum([d for _, d in st])
+        cum.step(to_ms([trace.start] + [s for s, _ in st] + [trace.end]), [0.0, *total, total[-1]], where="post",
+                 color="tab:red")
+        cum.set_ylim(bottom=0)
     else:
         cum.text(0.5, 0.5, "no stall intervals in the trace", transform=cum.transAxes, ha="center")
     cum.set_ylabel("stalled µs so far")
