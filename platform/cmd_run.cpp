@@ -18,6 +18,7 @@
 #include "golden/errors.h"
 #include "golden/image_io.h"
 #include "golden/image_writer.h"
+#include "rtl_waveform.h"
 #include "trace_options.h"
 
 namespace stereovp::cli {
@@ -73,6 +74,7 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
       ->type_name("KEY=VALUE");
   cmd.add_flag("--quiet", o.quiet, "No summary on stdout");
   add_trace_options(cmd, o.trace);
+  add_waveform_options(cmd, o.trace.vcd_rtl);
   cmd.footer(
       "Example:\n"
       "  stereovp run --arch 5 --core rtl --frames 2 --out out/run --set clocks.sram_mhz=40\n"
@@ -107,8 +109,9 @@ void add_run_command(CLI::App& app) {
       if (platform::is_firmware_path(program))
         cfg["firmware"]["program"] = std::filesystem::absolute(program).lexically_normal().string();
     }
-    const platform::BoardConfig board_cfg = platform::board_config(cfg);
+    platform::BoardConfig board_cfg = platform::board_config(cfg);
     const platform::TraceRequest trace = trace_request(o->trace, {{"command", "run"}, {"configuration", cfg}});
+    board_cfg.waveform = resolve_waveform(o->trace.vcd_rtl, board_cfg, trace.options.window);
 
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -121,8 +124,10 @@ void add_run_command(CLI::App& app) {
     // thread; all are on disk, or the first write error thrown, before stats.json is written.
     golden::ImageWriter png_writer;
     const golden::ScopedImageWriter install(png_writer);
+    PartialOutput vcd_rtl(board_cfg.waveform.rtl_path);
     platform::BoardResult r =
         platform::run_board(board_cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true, trace);
+    vcd_rtl.keep();
     for (size_t n = 0; n < r.disparity.size(); ++n) {
       char name[64];
       std::snprintf(name, sizeof name, "disparity_%04zu.png", n);

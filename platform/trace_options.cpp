@@ -26,8 +26,10 @@ platform::TraceRequest trace_request(const TraceCli& o, nlohmann::json other_dat
   r.timeline = o.timeline;
   r.vcd = o.vcd;
   const bool any = r.enabled();
-  if (!any && (!o.window.empty() || !o.tracks.empty() || !o.detail.empty()))
-    throw InputError("--trace-window, --trace-tracks and --trace-detail need --trace or --vcd");
+  if (!any && !o.window.empty() && o.vcd_rtl.empty())
+    throw InputError("--trace-window needs --trace, --vcd or --vcd-rtl");
+  if (!any && (!o.tracks.empty() || !o.detail.empty()))
+    throw InputError("--trace-tracks and --trace-detail need --trace or --vcd");
   if (!o.window.empty()) r.options.window = trace::parse_window(o.window);
   if (!o.tracks.empty()) r.options.groups = trace::parse_groups(o.tracks);
   if (!o.detail.empty()) {

@@ -11,6 +11,7 @@ namespace stereovp::cli {
 
 struct TraceCli {
   std::string timeline, window, tracks, detail, vcd;
+  std::string vcd_rtl;  // --vcd-rtl (platform/rtl_waveform.h): the window applies to it too
 };
 
 void add_trace_options(CLI::App& cmd, TraceCli& o);
