@@ -56,6 +56,8 @@ class SsramPins {
 
  private:
   static constexpr std::uint32_t kAddrMask = SramArray::kWords - 1;
+  // The cycle's command from the pins (opening or continuing a burst: selected_, addr_).
+  Access::Kind decode(const SsramPinsIn& in);
   SramArray& mem_;
   bool selected_ = false;       // a burst is open (started by ADSP/ADSC with the chip selected)
   std::uint32_t addr_ = 0;      // the burst's current address
