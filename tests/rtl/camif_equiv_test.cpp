@@ -95,6 +95,9 @@ std::vector<Word> model_words(const std::vector<FrameSetup>& frames, const std::
 struct RtlResult {
   std::vector<Word> words;
   uint64_t frame_starts = 0, frame_ends = 0;
+  uint64_t offered_while_full = 0, overflow_pulses = 0;
+  std::vector<unsigned> line_pixels;  // at each frame's end
+  std::vector<bool> too_wide;         // at each frame's end
 };
 
 // The RTL: the pins of a sensor with the same settings, one PIXCLK at a time.
@@ -125,15 +128,22 @@ RtlResult rtl_words(const std::vector<FrameSetup>& frames, const std::vector<cv:
       top->lval = p.lval;
       top->d = p.d;
       top->capture_en = frames[f].capture;
+      top->wfull = (k / 37) % 3 == 0;  // a FIFO full now and then: refused words are flagged
       top->eval();
-      if (top->winc) res.words.push_back({k, top->wdata});  // the FIFO writes at this edge
+      if (top->winc) {
+        res.words.push_back({k, top->wdata});  // the FIFO writes at this edge (unless full)
+        res.offered_while_full += top->wfull;
+      }
       top->pixclk = 1;
       top->eval();
       top->pixclk = 0;
       top->eval();
       res.frame_starts += top->frame_start;
       res.frame_ends += top->frame_end;
+      res.overflow_pulses += top->overflow;
     }
+    res.line_pixels.push_back(top->line_pixels);
+    res.too_wide.push_back(top->too_wide);
     start = end;
   }
   return res;
@@ -189,6 +199,15 @@ TEST_P(CamifEquiv, SameWordsAtSameEdges) {
   expect_same(want, got.words);
   EXPECT_EQ(got.frame_starts, captured);
   EXPECT_EQ(got.frame_ends, captured);
+  EXPECT_GT(got.offered_while_full, 0u);
+  EXPECT_EQ(got.overflow_pulses, got.offered_while_full);
+  // The line width the interface measured: the last captured frame's (source width = gray pixels).
+  unsigned width = 0;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    if (frames[f].capture) width = unsigned(frames[f].width);
+    EXPECT_EQ(got.line_pixels[f], width) << "frame " << f;
+    EXPECT_FALSE(got.too_wide[f]);
+  }
   ::testing::Test::RecordProperty("words", std::to_string(want.size()));
 }
 
@@ -217,6 +236,26 @@ TEST(CamifEquivFull, Vga640x480Binning2) {
   const std::vector<Word> want = model_words(frames, images, SensorOptions{});
   ASSERT_EQ(want.size(), 480u * 160u);
   expect_same(want, rtl_words(frames, images, SensorOptions{}, 5).words);
+}
+
+// A line wider than the red-row buffer (MAX_PIXELS = 1024 gray pixels) is flagged for the frame;
+// the next, narrower frame clears the flag.
+TEST(CamifRtl, TooWideLineIsFlagged) {
+  std::mt19937_64 rng(3);
+  const FrameSetup wide{1100, 2, 1, 0, false, false, 0, {0x0008, 0x0008, 0x0008, 0x0008}, true};
+  FrameSetup narrow = wide;
+  narrow.width = 1024;
+  const std::vector<FrameSetup> frames{wide, narrow};
+  const std::vector<cv::Mat> images{random_bgr(1100, 2, rng), random_bgr(1024, 2, rng)};
+  const RtlResult got = rtl_words(frames, images, SensorOptions{}, 1);
+  EXPECT_TRUE(got.too_wide[0]);
+  EXPECT_EQ(got.line_pixels[0], 1100u);
+  EXPECT_FALSE(got.too_wide[1]);
+  EXPECT_EQ(got.line_pixels[1], 1024u);
+  // The narrower frame still fits and is converted exactly.
+  const std::vector<Word> want = model_words(frames, images, SensorOptions{});
+  const std::vector<Word> tail(got.words.end() - 2 * 256, got.words.end());
+  expect_same(std::vector<Word>(want.end() - 2 * 256, want.end()), tail);
 }
 
 // The pin driver itself: FVAL, LVAL and D are the sensor model's timing and samples, frame after
