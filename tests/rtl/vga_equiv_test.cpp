@@ -205,6 +205,9 @@ void simulate(const Case& c, std::mt19937_64& rng, const vga::TimingConfig& tc, 
     top->wclk = top->rclk = 0;
     top->eval();
     if (re) {
+      if (kr >= start) {
+        ASSERT_EQ(top->frame_mode, mode_pin(show[size_t(pos.frame)].mode)) << "frame_mode at edge " << kr;
+      }
       take_pixel(*top, pos, kr, run);
       if (::testing::Test::HasFatalFailure()) return;
     }
