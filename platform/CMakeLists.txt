@@ -11,13 +11,15 @@ add_executable(stereovp
   cmd_sweep_results.cpp
   cmd_sweep_local.cpp
   cmd_sweep_slurm.cpp
+  cmd_faults.cpp
+  cmd_faults_classify.cpp
   build_info.cpp
   completion.cpp
 )
 # The configuration as types (no SystemC): the CLI's resolution, the checks, the SRAM layout.
 add_library(stereovp_board_config STATIC config.cpp board_config.cpp)
 target_include_directories(stereovp_board_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stereovp_board_config PUBLIC stereovp_memctrl stereovp_vga nlohmann_json::nlohmann_json)
+target_link_libraries(stereovp_board_config PUBLIC stereovp_memctrl stereovp_vga stereovp_fault_plan nlohmann_json::nlohmann_json)
 target_compile_options(stereovp_board_config PRIVATE ${STEREOVP_WARNINGS})
 # The board: the De2_70 module, its two controls, the firmware side, the run and its report.
 add_library(stereovp_board STATIC
@@ -34,7 +36,7 @@ target_include_directories(stereovp_board PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(stereovp_board PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp_board PUBLIC stereovp_board_config stereovp_golden nlohmann_json::nlohmann_json
   stereovp_camera_sc stereovp_memctrl_tlm stereovp_sram stereovp_vga_sc stereovp_pu_sc stereovp_systemc
-  stereovp_firmware stereovp_i2c)
+  stereovp_firmware stereovp_i2c stereovp_fault_injector)
 # The register blocks of the firmware side, each in its block's room.
 target_link_libraries(stereovp_board PUBLIC stereovp_board_regs stereovp_camif_regs stereovp_i2c_regs
   stereovp_memctrl_regs stereovp_pu_regs stereovp_vga_regs stereovp_copy_engine)

@@ -17,6 +17,7 @@
 #include "camera/image_source.h"
 #include "de2_70.h"
 #include "direct_control.h"
+#include "faults/injector.h"
 #include "firmware_control.h"
 #include "golden/arch.h"
 #include "golden/errors.h"
@@ -76,8 +77,8 @@ Sources open_sources(const BoardConfig::Input& in, const golden::ArchSpec& spec)
 // burst has landed. Installs the PU's one start gate and the controller's step limit.
 class Observers {
  public:
-  Observers(De2_70& board, BoardControl& control, board::TornFrameCheck& torn)
-      : board_(board), control_(control), torn_(torn) {}
+  Observers(De2_70& board, BoardControl& control, board::TornFrameCheck& torn, faults::FaultInjector* injector)
+      : board_(board), control_(control), torn_(torn), injector_(injector) {}
 
   void install() {
     mem::Controller& engine = board_.engine();
@@ -98,7 +99,8 @@ class Observers {
     });
     board_.memctrl().set_step_limit([this]() -> uint64_t {
       if (!pending_.empty()) read_back();
-      return control_.limit_step(board_.step_limit());
+      const uint64_t lim = control_.limit_step(board_.step_limit());
+      return injector_ ? injector_->limit_step(board_.engine().cycle(), lim) : lim;
     });
   }
 
@@ -174,6 +176,7 @@ class Observers {
   De2_70& board_;
   BoardControl& control_;
   board::TornFrameCheck& torn_;
+  faults::FaultInjector* injector_;  // null: no faults
   struct ShownFrame {  // the display frame the VGA port is reading
     uint64_t words = 0, tag = ~0ull;
     bool written = false, unwritten = false, mixed = false, torn = false;
@@ -232,6 +235,8 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
   configure_logging(cfg.log);
   Sources src = open_sources(cfg.input, golden::arch_spec(cfg.pu.arch));
   const SramLayout layout = sram_layout(cfg, src.size.width, src.size.height);
+  if (!cfg.input.scene() && !cfg.firmware.enabled())  // board_config checked the other runs
+    faults::check_against_run(cfg.faults, run_time_limit_s(cfg, src.size.width, src.size.height) * 1e6);
 
   const std::unique_ptr<BoardControl> control = make_control(cfg, layout);
   De2_70Config hw = de2_70_config(cfg, layout, src.size, vga_png_pattern);
@@ -240,7 +245,8 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
   board::TornFrameCheck torn(board.sram().array(), {port::kCamLeft, port::kCamRight}, platform_logger(),
                              control->handed_over());
   control->attach(board, torn);
-  Observers observers(board, *control, torn);
+  faults::FaultInjector injector(cfg.faults, board.sram(), {&board.camera(0), &board.camera(1)}, board.pu(), hw.ctrl);
+  Observers observers(board, *control, torn, injector.empty() ? nullptr : &injector);
   observers.install();
 
   Supervisor sup("supervisor");
@@ -261,6 +267,7 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   run.simulated_s = double(now_ps()) / 1e12;
   run.finished = control->completed();
+  run.faults = injector.records();
   BoardResult res = report(board, *control, cfg, layout, run);
   res.disparity = observers.disparity();
   return res;

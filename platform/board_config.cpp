@@ -126,7 +126,17 @@ BoardConfig board_config(const json& resolved) {
     throw InputError("configuration key 'camera.binning' = " + std::to_string(c.camera.binning) + " is not 1, 2 or 4");
   if (c.input.left.empty() != c.input.right.empty())
     throw InputError("give both a left and a right image, or neither");
+  c.faults = faults::parse_plan(r.at("faults.list"));
+  // The scene's size is known here; a run on files checks once it has opened them (run_board).
+  if (c.input.scene() || c.firmware.enabled())
+    faults::check_against_run(c.faults, run_time_limit_s(c, c.input.scene_width, c.input.scene_height) * 1e6);
   return c;
+}
+
+double run_time_limit_s(const BoardConfig& cfg, int width, int height) {
+  if (cfg.firmware.enabled()) return cfg.firmware.time_limit_ms / 1e3;
+  const double frame_s = double(width) * height / (cfg.clocks.pu_mhz * 1e6);
+  return std::max(1.0, 20.0 * cfg.frames * std::max(frame_s, 0.03));
 }
 
 SramLayout sram_layout(bool double_buffered, int width, int height) {

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "faults/fault_plan.h"
 #include "memctrl/config.h"
 #include "vga/vga_scanout.h"
 
@@ -69,11 +70,16 @@ struct BoardConfig {
     bool enabled() const { return !program.empty(); }
   } firmware;
   LogConfig log;
+  std::vector<faults::Fault> faults;  // faults.list (docs/faults.md)
 };
 
 // Reads and checks a resolved configuration. Throws InputError naming the key at fault (checked
 // in the order of docs/platform.md's table; the first failing key is reported).
 BoardConfig board_config(const nlohmann::json& resolved);
+
+// Simulated seconds after which a run that has not finished stops: the firmware's time limit, or
+// for the direct configuration 20 frame times per frame (at least 1 s) for W x H images.
+double run_time_limit_s(const BoardConfig& cfg, int width, int height);
 
 // Where the frame buffers lie in the SSRAM (word addresses). Lines are at least one VGA line
 // (160 words) apart and buffers at least 480 lines long, so the VGA's fixed 640x480 window never

@@ -88,6 +88,7 @@ json board_stats(De2_70& board, const BoardConfig& cfg, const SramLayout& layout
   st["wall_s"] = run.wall_s;
   st["sim_to_wall"] = run.wall_s > 0 ? run.simulated_s / run.wall_s : 0.0;
   st["finished"] = run.finished;
+  st["faults"] = run.faults;
   return st;
 }
 
@@ -108,6 +109,10 @@ std::vector<std::string> port_losses(De2_70& board) {
 std::vector<std::string> board_losses(De2_70& board, const RunFigures& run) {
   std::vector<std::string> v;
   if (run.torn->torn_frames()) v.push_back(std::to_string(run.torn->torn_frames()) + " torn processing-unit frames");
+  for (int c = 0; c < 2; ++c)
+    if (const uint64_t n = board.camera(c).stats().frames_malformed)
+      v.push_back(std::string(c == 0 ? "camera_left" : "camera_right") + ": " + std::to_string(n) +
+                  " malformed frames (LVAL/FVAL off the geometry)");
   if (board.memctrl().bus_errors()) v.push_back(std::to_string(board.memctrl().bus_errors()) + " bus errors");
   return v;
 }

@@ -22,6 +22,7 @@ struct RunFigures {
   uint64_t display_tears = 0;
   double simulated_s = 0, wall_s = 0;
   bool finished = false;               // the run did what it was asked (frames, or the firmware returned)
+  nlohmann::json faults = nlohmann::json::array();  // the injector's records (docs/faults.md)
 };
 
 nlohmann::json board_stats(De2_70& board, const BoardConfig& cfg, const SramLayout& layout, const RunFigures& run);

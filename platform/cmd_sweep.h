@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -105,6 +106,11 @@ std::string self_exe();
 // Signals that end a sweep (SIGINT, SIGTERM, SIGHUP) set a flag instead of killing it.
 void install_stop_handlers();
 bool stop_requested();
+// A bounded pool of child processes: start(i) starts job i (0 .. count-1) and returns its pid,
+// done(i, wait status) is told when it ended, at most `jobs` run at once. False when interrupted
+// (the running children get SIGTERM; done() is still told, with stop_requested() set).
+bool run_pool(std::size_t count, unsigned jobs, const std::function<int(std::size_t)>& start,
+              const std::function<void(std::size_t, int)>& done);
 // Runs `todo` on `jobs` worker processes; false when interrupted (finished points are recorded,
 // running ones are stopped and stay missing).
 bool run_local(const Spec& spec, const std::vector<Point>& todo, const std::filesystem::path& out, unsigned jobs,

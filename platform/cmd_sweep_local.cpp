@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -123,28 +124,17 @@ int spawn(const std::vector<std::string>& argv, const fs::path& out_file, const 
   return pid;
 }
 
-bool run_local(const Spec& spec, const std::vector<Point>& todo, const fs::path& out, unsigned jobs,
-               Progress& progress) {
-  struct Running {
-    const Point* point;
-    Clock::time_point start;
-  };
-  std::map<pid_t, Running> running;
-  const std::string exe = self_exe();
+bool run_pool(std::size_t count, unsigned jobs, const std::function<int(std::size_t)>& start,
+              const std::function<void(std::size_t, int)>& done) {
+  std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
-  while (!running.empty() || (!stop_requested() && next < todo.size())) {
-    while (!stop_requested() && next < todo.size() && running.size() < jobs) {
-      const Point& p = todo[next++];
-      const fs::path dir = point_dir(out, p);
-      fs::remove_all(dir);  // what an interrupted attempt left
-      fs::create_directories(dir);
-      if (spec.command == "contention") write_atomically(dir / "config.json", point_config(spec, p).dump(2) + "\n");
-      std::vector<std::string> argv = point_args(spec, p, dir);
-      argv.insert(argv.begin(), exe);
-      running[spawn(argv, dir / "stdout.txt", dir / "stderr.txt")] = {&p, Clock::now()};
+  while (!running.empty() || (!stop_requested() && next < count)) {
+    while (!stop_requested() && next < count && running.size() < jobs) {
+      const std::size_t i = next++;
+      running[start(i)] = i;
     }
     if (stop_requested())
-      for (const auto& r : running) kill(r.first, SIGTERM);  // only the children this sweep started
+      for (const auto& r : running) kill(r.first, SIGTERM);  // only the children this pool started
     int raw = 0;
     const pid_t pid = waitpid(-1, &raw, 0);
     if (pid < 0) {
@@ -153,23 +143,44 @@ bool run_local(const Spec& spec, const std::vector<Point>& todo, const fs::path&
     }
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const Running r = it->second;
+    const std::size_t i = it->second;
     running.erase(it);
+    done(i, raw);
+  }
+  return !stop_requested();
+}
+
+bool run_local(const Spec& spec, const std::vector<Point>& todo, const fs::path& out, unsigned jobs,
+               Progress& progress) {
+  const std::string exe = self_exe();
+  std::vector<Clock::time_point> started(todo.size());
+  auto start = [&](std::size_t i) {
+    const Point& p = todo[i];
+    const fs::path dir = point_dir(out, p);
+    fs::remove_all(dir);  // what an interrupted attempt left
+    fs::create_directories(dir);
+    if (spec.command == "contention") write_atomically(dir / "config.json", point_config(spec, p).dump(2) + "\n");
+    std::vector<std::string> argv = point_args(spec, p, dir);
+    argv.insert(argv.begin(), exe);
+    started[i] = Clock::now();
+    return spawn(argv, dir / "stdout.txt", dir / "stderr.txt");
+  };
+  auto done = [&](std::size_t i, int raw) {
     const bool signalled = WIFSIGNALED(raw);
     const int sig = signalled ? WTERMSIG(raw) : 0;
     // A point stopped by the interruption (or by SIGINT/SIGTERM from outside) is not a result: it
     // stays missing and --resume runs it again.
-    if (stop_requested() || sig == SIGINT || sig == SIGTERM) continue;
+    if (stop_requested() || sig == SIGINT || sig == SIGTERM) return;
     PointStatus s;
     s.exit_status = signalled ? 128 + sig : WEXITSTATUS(raw);
     s.failed = !(s.exit_status == 0 || s.exit_status == 4);
     if (s.exit_status != 0)
-      s.error = signalled ? "killed by signal " + std::to_string(sig) : first_error_line(point_dir(out, *r.point) / "stderr.txt");
-    s.wall_s = std::chrono::duration<double>(Clock::now() - r.start).count();
-    write_status(out, *r.point, s);
+      s.error = signalled ? "killed by signal " + std::to_string(sig) : first_error_line(point_dir(out, todo[i]) / "stderr.txt");
+    s.wall_s = std::chrono::duration<double>(Clock::now() - started[i]).count();
+    write_status(out, todo[i], s);
     progress.point_finished(s.failed);
-  }
-  return !stop_requested();
+  };
+  return run_pool(todo.size(), jobs, start, done);
 }
 
 }  // namespace stereovp::sweep

@@ -10,6 +10,7 @@ void add_match_command(CLI::App& app);
 void add_contention_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_faults_command(CLI::App& app);  // cmd_faults.cpp
 
 // Exit status of a subcommand that ran (0 unless it has something to report, e.g. data lost).
 int& command_status();

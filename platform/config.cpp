@@ -28,7 +28,8 @@ const json& default_config() {
   "vga": {"display": "disparity", "false_colour": false, "screenshots": true},
   "board": {"switches": 0},
   "firmware": {"program": "", "time_limit_ms": 2000.0, "quantum_us": 1.0, "watchdog_s": 10.0},
-  "log": {"level": "warning", "modules": {}}
+  "log": {"level": "warning", "modules": {}},
+  "faults": {"list": []}
 })JSON");
   return d;
 }
@@ -41,6 +42,7 @@ std::string type_name(const json& v) {
   if (v.is_number()) return "a number";
   if (v.is_string()) return "a string";
   if (v.is_object()) return "an object";
+  if (v.is_array()) return "an array";
   return "a value";
 }
 
@@ -51,6 +53,7 @@ bool same_kind(const json& def, const json& v) {
   if (def.is_number_float()) return v.is_number();
   if (def.is_string()) return v.is_string();
   if (def.is_object()) return v.is_object();
+  if (def.is_array()) return v.is_array();  // faults.list: its elements are checked by board_config
   return false;
 }
 

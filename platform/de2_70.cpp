@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "faults/injector.h"
+
 namespace stereovp::platform {
 
 using mem::AsyncFifo;
@@ -24,6 +26,7 @@ De2_70Config de2_70_config(const BoardConfig& cfg, const SramLayout& layout, cv:
     k.pixclk_hz = cfg.clocks.camera_mhz * 1e6;
     k.phase_ps = ps_t(std::llround(cfg.camera.side[size_t(c)].phase_us * 1e6));
   }
+  faults::apply_clock_faults(cfg.faults, h.camera);
   h.fifo_depth = cfg.memory.fifo_depth;
 
   mem::CtrlConfig& cc = h.controller;

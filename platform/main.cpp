@@ -46,6 +46,7 @@ extern "C" int sc_main(int argc, char* argv[]) {
   stereovp::cli::add_contention_command(app);
   stereovp::cli::add_run_command(app);
   stereovp::cli::add_sweep_command(app);
+  stereovp::cli::add_faults_command(app);
   stereovp::cli::add_completion_command(app);  // last: it describes the commands above
   try {
     app.parse(argc, argv);

@@ -1,5 +1,7 @@
 #include "camera/camera_interface.h"
 
+#include <algorithm>
+
 #include "golden/camera_gray.h"
 
 namespace stereovp::camera {
@@ -34,6 +36,13 @@ void CameraInterface::convert_line(D5mSensor& sensor, const cv::Mat& source, int
   }
   const uint64_t row_edge = frame_start_edge + uint64_t(2 * p + 1) * g.row_pixclks;
   for (int k = 0; k < nw; ++k) out.edges[size_t(k)] = word_edge(row_edge, k, gw);
+}
+
+void CameraInterface::cut_line(GrayLine& line, int pixels) {
+  for (size_t x = size_t(std::max(pixels, 0)); x < line.gray.size(); ++x) {
+    line.gray[x] = 0;
+    line.words[x / 4] &= ~(0xffu << (8 * (x % 4)));
+  }
 }
 
 }  // namespace stereovp::camera

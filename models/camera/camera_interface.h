@@ -34,6 +34,9 @@ class CameraInterface {
     return row_edge + uint64_t(2 * last_quad + 2);
   }
   static int words_per_line(int gray_width) { return (gray_width + 3) / 4; }
+  // A line whose LVAL carried only `pixels` of its gray pixels: the rest are written as 0 (the
+  // interface always writes a whole line's words, at the same edges).
+  static void cut_line(GrayLine& line, int pixels);
 
  private:
   std::vector<uint16_t> red_row_, blue_row_;  // the line buffer (R of G1/R) and the B/G2 row

@@ -14,7 +14,9 @@ nlohmann::json CameraStats::to_json() const {
           {"frames_skipped_disabled", frames_skipped_disabled},
           {"frames_with_overflow", frames_with_overflow},
           {"words_written", words_written},
-          {"words_lost", words_lost}};
+          {"words_lost", words_lost},
+          {"frames_malformed", frames_malformed},
+          {"lines_malformed", lines_malformed}};
 }
 
 CameraModule::CameraModule(sc_core::sc_module_name name, const Config& cfg, ImageSource& source)
@@ -63,6 +65,12 @@ const CameraStats& CameraModule::stats() {
   return stats_;
 }
 
+bool CameraModule::apply_line_input(uint64_t frame, int p, int width, int height, GrayLine& line) {
+  const LineIn in = line_input_(frame, p, width, height, clk_.edge(line.edges.front()));
+  if (in.pixels < width) CameraInterface::cut_line(line, in.pixels);
+  return in.pixels != width || in.extra_lines;
+}
+
 void CameraModule::run() {
   run_keeping_input_errors([this] { run_body(); });
 }
@@ -101,8 +109,14 @@ void CameraModule::run_body() {
       const cv::Mat& img = source_.frame(frame);
       frame_seq_.push_back({pushed_, stats_.frames_captured});
       ++stats_.frames_captured;
+      bool malformed = false;
       for (int p = 0; p < lines; ++p) {
         interface_.convert_line(sensor_, img, p, start, line);
+        if (line_input_ && apply_line_input(frame, p, g.width / 2, lines, line)) {
+          ++stats_.lines_malformed;
+          if (!malformed) ++stats_.frames_malformed;
+          malformed = true;
+        }
         for (size_t k = 0; k < line.words.size(); ++k) schedule_.push(line.edges[k], line.words[k]);
         pushed_ += line.words.size();
         // No word until the next line's first one (or the end of the frame): declaring the gap

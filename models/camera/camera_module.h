@@ -33,6 +33,10 @@ struct CameraStats {
                                          // not give the board's PIXCLK or the source's window
   uint64_t frames_with_overflow = 0;     // captured frames that lost words at the FIFO
   uint64_t words_written = 0, words_lost = 0;
+  // Captured frames whose LVAL/FVAL did not give the latched geometry (a line short or long, a
+  // line or the frame's end missing), and those lines: the interface writes the frame's words
+  // regardless (missing pixels 0, extra ones dropped), so the next frame lands where it should.
+  uint64_t frames_malformed = 0, lines_malformed = 0;
   // The counters as stats.json's cameras.<side> holds them (frames_bad_config not among them:
   // the firmware stats count it).
   nlohmann::json to_json() const;
@@ -71,10 +75,23 @@ class CameraModule : public sc_core::sc_module {
   const CameraStats& stats();
   const D5mGeometry& geometry() const { return sensor_.frame_geometry(); }
 
+  // What the sensor's LVAL/FVAL deliver for gray line `line` of captured frame `frame` (frames
+  // counted as started), `width` x `height` gray pixels latched, its first word written at t:
+  // fault injection (models/faults).
+  struct LineIn {
+    int pixels;               // gray pixels under LVAL (width: a good line; 0: no LVAL at all)
+    bool extra_lines = false; // on the last line: FVAL stayed high for more lines (dropped)
+  };
+  void set_line_input(std::function<LineIn(uint64_t frame, int line, int width, int height, timing::ps_t t)> f) {
+    line_input_ = std::move(f);
+  }
+
  private:
   void run();  // the SC_THREAD: run_body() keeping an InputError (golden/errors.h)
   void run_body();
   void collect_outcomes();
+  // Fault injection: the line as its LVAL delivered it; true when it did not match the geometry.
+  bool apply_line_input(uint64_t frame, int p, int width, int height, GrayLine& line);
   Config cfg_;
   ImageSource& source_;
   D5mSensor sensor_;
@@ -85,6 +102,7 @@ class CameraModule : public sc_core::sc_module {
   std::function<Skip(uint64_t, timing::ps_t)> gate_;
   std::function<timing::ps_t()> controller_time_;
   std::function<void(uint64_t, timing::ps_t, timing::ps_t)> observer_;
+  std::function<LineIn(uint64_t, int, int, int, timing::ps_t)> line_input_;
   uint64_t next_start_ = 0;
   // Which captured frame each pushed word belongs to: (first seq, frame) per captured frame.
   std::deque<std::pair<uint64_t, uint64_t>> frame_seq_;

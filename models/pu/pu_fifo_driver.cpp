@@ -166,7 +166,7 @@ void PuFifoDriver::cycle() {
   }
   in_.l_empty = empty_at(left_, l_reads_, c, l_writes_seen_);
   in_.r_empty = empty_at(right_, r_reads_, c, r_writes_seen_);
-  in_.o_full = full_at(out_, o_writes_, c, o_reads_seen_);
+  in_.o_full = full_at(out_, o_writes_, c, o_reads_seen_) || held(c);
   const EdgeResult r = step_core(c, running_);
   if (r.out.busy) ++busy_cycles_;
   if (start_high_) {  // the core sampled start at this edge
@@ -212,12 +212,14 @@ void PuFifoDriver::run_ahead() {
   constexpr uint64_t kMaxAhead = 4096;
   while (sim_running_ && sim_edge_ < next_edge_ + kMaxAhead) {
     const uint64_t c = sim_edge_;
-    if (c < 3) return;
+    if (c < 3 || held(c)) return;  // a held output is looked at edge by edge, at the pace
     if (!settled_not_empty(left_, l_reads_, c, l_writes_seen_) || !settled_not_empty(right_, r_reads_, c, r_writes_seen_) ||
         !settled_not_full(out_, o_writes_, c, o_reads_seen_))
       return;
     if (model_) {
-      run_settled(c, next_edge_ + kMaxAhead - c);
+      uint64_t n = next_edge_ + kMaxAhead - c;
+      if (c < hold_first_ && hold_end_ > hold_first_) n = std::min(n, hold_first_ - c);  // stop where the hold begins
+      run_settled(c, n);
       continue;
     }
     in_.l_empty = in_.r_empty = in_.o_full = false;

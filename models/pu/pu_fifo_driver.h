@@ -78,6 +78,9 @@ class PuFifoDriver {
   void on_frame_done(std::function<void(const PuFrameRecord&)> f) { frame_done_ = std::move(f); }
   // Stop starting frames after this many (0 = no limit).
   void set_frame_limit(uint64_t n) { frame_limit_ = n; }
+  // Fault injection (models/faults): the output FIFO drained late -- the core sees it full at
+  // PU edges first .. end-1, whatever it holds.
+  void hold_output_full(uint64_t first_edge, uint64_t end_edge) { hold_first_ = first_edge, hold_end_ = end_edge; }
 
   // Simulates as far as the controller's progress allows; returns the next unsimulated edge.
   uint64_t advance();
@@ -126,6 +129,8 @@ class PuFifoDriver {
   std::function<void(const PuFrameRecord&)> frame_done_;
   std::function<FrameParams(uint64_t, uint64_t)> frame_params_;
   uint64_t frame_limit_ = 0;
+  uint64_t hold_first_ = 0, hold_end_ = 0;  // hold_output_full (empty: none)
+  bool held(uint64_t c) const { return c >= hold_first_ && c < hold_end_; }
   uint64_t next_edge_ = 0;  // published: edges < next_edge_ are visible to the FIFOs and the board
   // Simulated ahead: edges [next_edge_, sim_edge_) are computed, not yet published (all busy:
   // they lie inside a frame) and, if the frame ended among them, its record. sim_running_ is the

@@ -1,5 +1,6 @@
 #include "sram/ssram.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "golden/errors.h"
@@ -64,6 +65,13 @@ void Ssram::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
     else  // disabled byte lanes are left untouched in the initiator's buffer
       for (unsigned i = 0; i < 4 * n; ++i)
         if (be[i % bel] == TLM_BYTE_ENABLED) p[i] = src[i];
+    if (bus_mask_)
+      for (unsigned i = 0; i < n; ++i) {
+        std::uint32_t v;
+        std::memcpy(&v, p + 4 * i, 4);
+        v = (v & ~bus_mask_) | bus_value_;
+        std::memcpy(p + 4 * i, &v, 4);
+      }
     if (ext && mem_.has_tags()) {
       ext->tags.resize(n);
       for (unsigned i = 0; i < n; ++i) ext->tags[i] = mem_.tag(w0 + i);
@@ -75,6 +83,7 @@ void Ssram::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
     for (unsigned i = 0; i < n; ++i) {
       std::uint32_t v;
       std::memcpy(&v, p + 4 * i, 4);
+      if (bus_mask_) v = (v & ~bus_mask_) | bus_value_;
       std::uint8_t bm = 0xf;
       if (be) {
         bm = 0;
@@ -84,18 +93,31 @@ void Ssram::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
       mem_.write(w0 + i, v, bm);
       if (ext) mem_.set_tag(w0 + i, ext->writer);
     }
+    if (!stuck_.empty()) apply_stuck(w0, n);
     cycles = SramArray::write_cycles(n, cont);
     stats_.writes += n;
     stats_.write_bursts += cont ? 0 : 1;
   }
   stats_.busy_cycles += cycles;
   delay += cycle_ * static_cast<double>(cycles);
-  gp.set_dmi_allowed(true);
+  gp.set_dmi_allowed(!dmi_denied_);
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+void Ssram::add_stuck(std::uint32_t first, std::uint32_t words, std::uint32_t mask, std::uint32_t value) {
+  stuck_.push_back({first, first + words, mask, value & mask});
+  apply_stuck(first, words);
+}
+
+void Ssram::apply_stuck(std::uint32_t w0, unsigned n) {
+  for (const Stuck& s : stuck_)
+    for (std::uint32_t a = std::max(w0, s.first); a < std::min(w0 + n, s.end); ++a)
+      mem_.word(a) = (mem_.word(a) & ~s.mask) | s.value;
 }
 
 bool Ssram::get_direct_mem_ptr(tlm::tlm_generic_payload& gp, tlm::tlm_dmi& dmi) {
   (void)gp;
+  if (dmi_denied_) return false;
   dmi.set_dmi_ptr(mem_.bytes());
   dmi.set_start_address(0);
   dmi.set_end_address(SramArray::kBytes - 1);
@@ -111,8 +133,10 @@ unsigned int Ssram::transport_dbg(tlm::tlm_generic_payload& gp) {
   if (a >= SramArray::kBytes) return 0;
   if (len > SramArray::kBytes - a) len = static_cast<unsigned>(SramArray::kBytes - a);
   if (gp.is_read()) std::memcpy(gp.get_data_ptr(), mem_.bytes() + a, len);
-  else if (gp.is_write()) std::memcpy(mem_.bytes() + a, gp.get_data_ptr(), len);
-  else return 0;
+  else if (gp.is_write()) {
+    std::memcpy(mem_.bytes() + a, gp.get_data_ptr(), len);
+    if (!stuck_.empty()) apply_stuck(std::uint32_t(a / 4), (len + 3 + a % 4) / 4);
+  } else return 0;
   return len;
 }
 

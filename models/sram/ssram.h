@@ -45,6 +45,15 @@ class Ssram : public sc_core::sc_module {
   static void check_clock(double clock_mhz);
 
   SramArray& array() { return mem_; }
+
+  // Fault injection (models/faults/injector.h; nothing of it runs unless a fault is set). A stuck
+  // range forces its bits in the stored words now and after every write to them; a stuck data-bus
+  // line forces its bit in every word read or written while it is set. deny_dmi() before the
+  // first access makes every read pass b_transport, where the bus fault can act.
+  void flip_bit(std::uint32_t word, int bit) { mem_.word(word) ^= 1u << bit; }
+  void add_stuck(std::uint32_t first, std::uint32_t words, std::uint32_t mask, std::uint32_t value);
+  void set_bus_stuck(std::uint32_t mask, std::uint32_t value) { bus_mask_ = mask, bus_value_ = value & mask; }
+  void deny_dmi() { dmi_denied_ = true; }
   const SramStats& stats() const { return stats_; }
   const Clock& clock() const { return clk_; }
   sc_core::sc_time cycle() const { return cycle_; }
@@ -55,11 +64,18 @@ class Ssram : public sc_core::sc_module {
   unsigned int transport_dbg(tlm::tlm_generic_payload& gp);
   // Checks address/length/alignment/byte enables; sets the error response and counts it.
   bool check(tlm::tlm_generic_payload& gp, bool count);
+  void apply_stuck(std::uint32_t w0, unsigned n);
 
   Clock clk_;
   sc_core::sc_time cycle_;
   SramArray mem_;
   SramStats stats_;
+  struct Stuck {
+    std::uint32_t first, end, mask, value;
+  };
+  std::vector<Stuck> stuck_;
+  std::uint32_t bus_mask_ = 0, bus_value_ = 0;
+  bool dmi_denied_ = false;
 };
 
 }  // namespace stereovp::mem
