@@ -245,7 +245,8 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
   board::TornFrameCheck torn(board.sram().array(), {port::kCamLeft, port::kCamRight}, platform_logger(),
                              control->handed_over());
   control->attach(board, torn);
-  faults::FaultInjector injector(cfg.faults, board.sram(), {&board.camera(0), &board.camera(1)}, board.pu(), hw.ctrl);
+  faults::FaultInjector injector(cfg.faults, board.sram(), {&board.camera(0), &board.camera(1)}, board.pu(),
+                                 {control->i2c_bus(0), control->i2c_bus(1)}, hw.ctrl);
   Observers observers(board, *control, torn, injector.empty() ? nullptr : &injector);
   observers.install();
 

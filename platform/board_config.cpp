@@ -127,6 +127,11 @@ BoardConfig board_config(const json& resolved) {
   if (c.input.left.empty() != c.input.right.empty())
     throw InputError("give both a left and a right image, or neither");
   c.faults = faults::parse_plan(r.at("faults.list"));
+  for (size_t i = 0; i < c.faults.size(); ++i)
+    if (faults::is_i2c(c.faults[i].type) && !c.firmware.enabled())
+      throw InputError("configuration key 'faults.list[" + std::to_string(i) + "]': " +
+                       faults::type_name(c.faults[i].type) +
+                       " needs a firmware run (the direct configuration sets the sensors without I2C)");
   // The scene's size is known here; a run on files checks once it has opened them (run_board).
   if (c.input.scene() || c.firmware.enabled())
     faults::check_against_run(c.faults, run_time_limit_s(c, c.input.scene_width, c.input.scene_height) * 1e6);

@@ -23,6 +23,10 @@
 #include "memctrl/engine.h"
 #include "pu/pu_fifo_driver.h"
 
+namespace stereovp::i2c {
+class I2cBus;
+}
+
 namespace stereovp::platform {
 
 // Where disparity frame n lies in the SSRAM, for reading it back.
@@ -67,6 +71,9 @@ class BoardControl {
   virtual std::optional<std::string> incomplete() const = 0;
   // The control's part of the result (firmware: its stats and exit).
   virtual void report(BoardResult& res) const = 0;
+  // Camera c's I2C bus, where the control has one (firmware: the D5M's two-wire bus), for fault
+  // injection; the direct configuration writes the sensors' registers without I2C.
+  virtual i2c::I2cBus* i2c_bus(int) { return nullptr; }
 };
 
 }  // namespace stereovp::platform

@@ -243,6 +243,8 @@ bool FirmwareBoard::quiescent() {
   return m.pu_regs.quiescent();
 }
 
+i2c::I2cBus& FirmwareBoard::i2c_bus(int camera) { return impl_->i2c[size_t(camera)].bus; }
+
 json FirmwareBoard::stats() const {
   const Impl& m = *impl_;
   const auto& rs = m.runner->stats();

@@ -34,6 +34,10 @@
 #include "sram/ssram.h"
 #include "vga/vga_module.h"
 
+namespace stereovp::i2c {
+class I2cBus;
+}
+
 namespace stereovp::platform {
 
 struct FirmwareBoardParts {
@@ -89,6 +93,7 @@ class FirmwareBoard {
   bool quiescent();
   nlohmann::json stats() const;
   std::vector<std::string> losses() const;  // bus-visible losses of the firmware side
+  i2c::I2cBus& i2c_bus(int camera);           // for fault injection (models/faults)
   bool failed() const;                       // the firmware did not return 0
 
  private:

@@ -67,11 +67,13 @@ std::vector<std::string> run_argv(const FaultsOptions& o, const fs::path& dir) {
   return a;
 }
 
-std::vector<faults::Type> chosen_types(const std::string& list) {
+// --types, default every type the run can take (I2C faults need a firmware run).
+std::vector<faults::Type> chosen_types(const std::string& list, bool firmware) {
   std::vector<faults::Type> v;
   const auto& names = faults::type_names();
   if (list.empty()) {
-    for (size_t t = 0; t < names.size(); ++t) v.push_back(faults::Type(t));
+    for (size_t t = 0; t < names.size(); ++t)
+      if (firmware || !faults::is_i2c(faults::Type(t))) v.push_back(faults::Type(t));
     return v;
   }
   size_t pos = 0;
@@ -80,6 +82,8 @@ std::vector<faults::Type> chosen_types(const std::string& list) {
     const std::string n = list.substr(pos, comma - pos);
     const auto it = std::find(names.begin(), names.end(), n);
     if (it == names.end()) throw InputError("--types: unknown fault type '" + n + "'");
+    if (!firmware && faults::is_i2c(faults::Type(it - names.begin())))
+      throw InputError("--types: " + n + " needs --firmware (the direct configuration sets the sensors without I2C)");
     v.push_back(faults::Type(it - names.begin()));
     pos = comma + 1;
   }
@@ -93,6 +97,8 @@ faults::Bounds bounds_of(const json& stats) {
   b.camera_frames = stats.at("cameras").at("left").at("frames_started").get<uint64_t>();
   b.lines = stats.at("image").at("height").get<int>();
   b.pixels = stats.at("image").at("width").get<int>();
+  const json t = sweep::metric_value(stats, "firmware.i2c.left.transfers");
+  b.i2c_transfers = t.is_number() ? t.get<uint64_t>() : 0;
   return b;
 }
 
@@ -112,8 +118,8 @@ struct Row {
 };
 
 void write_reports(const fs::path& out, const std::vector<Row>& rows, const std::vector<faults::Type>& types) {
-  std::string csv = "id,type,place,time_us,applied,class,outputs_differ,differs_in,exit_status,detected_by,fault\n";
-  std::map<std::pair<int, int>, unsigned> counts;
+  std::string csv = "id,type,place,time_us,applied,class,recovered,outputs_differ,differs_in,exit_status,detected_by,fault\n";
+  std::map<std::pair<int, int>, unsigned> counts;  // (type, class); class 3: recovered
   for (const Row& r : rows) {
     std::string by;
     for (const auto& d : r.verdict.detected_by) by += (by.empty() ? "" : "; ") + d;
@@ -121,22 +127,24 @@ void write_reports(const fs::path& out, const std::vector<Row>& rows, const std:
     const bool applied = r.record.is_object() && r.record.value("applied", false);
     csv += r.id + "," + faults::type_name(r.fault.type) + "," + csv_field(faults::place(r.fault)) + "," +
            (t.is_number() ? t.dump() : "") + "," + (applied ? "1" : "0") + "," + campaign::class_name(r.verdict.cls) +
-           "," + (r.verdict.outputs_differ ? "1" : "0") + "," + r.verdict.differs_in + "," + std::to_string(r.status) + "," + csv_field(by) + "," +
+           "," + (r.verdict.recovered ? "1" : "0") + "," + (r.verdict.outputs_differ ? "1" : "0") + "," + r.verdict.differs_in + "," + std::to_string(r.status) + "," + csv_field(by) + "," +
            csv_field(faults::to_json(r.fault).dump()) + "\n";
     ++counts[{int(r.fault.type), int(r.verdict.cls)}];
+    if (r.verdict.recovered) ++counts[{int(r.fault.type), 3}];
   }
   sweep::write_atomically(out / "campaign.csv", csv);
-  std::string sum = "type,masked,detected,sdc,total\n";
-  std::printf("%-20s %8s %8s %8s %8s\n", "type", "masked", "detected", "sdc", "total");
-  unsigned col[3] = {0, 0, 0};
+  std::string sum = "type,masked,detected,sdc,total,recovered\n";
+  std::printf("%-20s %8s %8s %8s %8s %10s\n", "type", "masked", "detected", "sdc", "total", "recovered");
+  unsigned col[4] = {0, 0, 0, 0};
   for (faults::Type t : types) {
-    unsigned c[3], total = 0;
-    for (int k = 0; k < 3; ++k) total += c[k] = counts[{int(t), k}], col[k] += c[k];
+    unsigned c[4];
+    for (int k = 0; k < 4; ++k) col[k] += c[k] = counts[{int(t), k}];
+    const unsigned total = c[0] + c[1] + c[2];
     sum += faults::type_name(t) + "," + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," +
-           std::to_string(c[2]) + "," + std::to_string(total) + "\n";
-    std::printf("%-20s %8u %8u %8u %8u\n", faults::type_name(t).c_str(), c[0], c[1], c[2], total);
+           std::to_string(c[2]) + "," + std::to_string(total) + "," + std::to_string(c[3]) + "\n";
+    std::printf("%-20s %8u %8u %8u %8u %10u\n", faults::type_name(t).c_str(), c[0], c[1], c[2], total, c[3]);
   }
-  std::printf("%-20s %8u %8u %8u %8zu\n", "all", col[0], col[1], col[2], rows.size());
+  std::printf("%-20s %8u %8u %8u %8zu %10u\n", "all", col[0], col[1], col[2], rows.size(), col[3]);
   sweep::write_atomically(out / "summary.csv", sum);
 }
 
@@ -158,7 +166,7 @@ int campaign_main(const FaultsOptions& o) {
   const json cfg = platform::resolve_config("", sets);
   if (!cfg["faults"]["list"].empty()) throw InputError("--set faults.list: a campaign chooses the faults itself");
   if (!o.firmware.empty()) platform::find_firmware(o.firmware);
-  const std::vector<faults::Type> types = chosen_types(o.types);
+  const std::vector<faults::Type> types = chosen_types(o.types, !o.firmware.empty());
   const fs::path out = o.out;
   std::error_code ec;
   if (fs::exists(out) && !fs::is_empty(out, ec)) throw InputError("'" + o.out + "' exists and is not empty");

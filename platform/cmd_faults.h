@@ -28,6 +28,9 @@ struct Verdict {
   bool outputs_differ = false;
   std::string differs_in;  // which outputs differ: "disparity", "vga", "disparity+vga" or 
   std::vector<std::string> detected_by;  // what said so, beyond what the fault-free run said
+  // Detected, yet the run ended as the fault-free one did (same exit status, same disparity
+  // maps): the board or its firmware got over it (e.g. recover's boot retry after an I2C fault).
+  bool recovered = false;
 };
 // The faulty run against the fault-free one: detected when its exit status, losses, display
 // tears, firmware status or error counters say more than the fault-free run's; otherwise masked

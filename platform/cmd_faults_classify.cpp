@@ -86,6 +86,7 @@ Verdict classify(const fs::path& base_dir, const RunOutcome& base, const fs::pat
   v.differs_in = differ[0] && differ[1] ? "disparity+vga" : differ[0] ? "disparity" : differ[1] ? "vga" : "";
   v.detected_by = detectors(base, run);
   v.cls = !v.detected_by.empty() ? Class::kDetected : v.outputs_differ ? Class::kSdc : Class::kMasked;
+  v.recovered = v.cls == Class::kDetected && run.exit_status == base.exit_status && !differ[0];
   return v;
 }
 

@@ -35,6 +35,7 @@ class FirmwareControl : public BoardControl {
   std::vector<std::string> losses() const override { return fw_->losses(); }
   std::optional<std::string> incomplete() const override { return std::nullopt; }  // exit 5 says it
   void report(BoardResult& res) const override;
+  i2c::I2cBus* i2c_bus(int c) override { return &fw_->i2c_bus(c); }
 
  private:
   const BoardConfig& cfg_;

@@ -30,7 +30,7 @@ set(STEREOVP_FW_DRIVERS
 # Each scenario is scenarios/<name>/<name>.c defining int scenario_<name>(void); the table that
 # `stereovp run --firmware <name>` looks programs up in is generated from this list.
 set(STEREOVP_SCENARIO_NAMES boot_capture threshold_change rectify double_buffer error_paths spare_port_traffic
-  continuous)
+  continuous recover)
 set(STEREOVP_SCENARIOS scenarios/common/stereo_app.c)
 foreach(s ${STEREOVP_SCENARIO_NAMES})
   list(APPEND STEREOVP_SCENARIOS scenarios/${s}/${s}.c)

@@ -15,12 +15,14 @@ const std::vector<std::string>& type_names() {
   static const std::vector<std::string> n = {"sram_flip",          "sram_stuck",        "sram_bus_stuck",
                                              "camera_drop_line",   "camera_short_line", "camera_long_line",
                                              "camera_fval_glitch", "camera_geometry",   "camera_pixclk_drift",
-                                             "pu_slow_consumer"};
+                                             "pu_slow_consumer",   "i2c_nack",          "i2c_sda_low"};
   return n;
 }
 const std::string& type_name(Type t) { return type_names()[size_t(t)]; }
 bool is_sram(Type t) { return t <= Type::kSramBusStuck; }
 bool is_camera(Type t) { return t >= Type::kCameraDropLine && t <= Type::kCameraPixclkDrift; }
+bool is_i2c(Type t) { return t == Type::kI2cNack || t == Type::kI2cSdaLow; }
+bool is_timed(Type t) { return is_sram(t) || t == Type::kPuSlowConsumer || t == Type::kI2cSdaLow; }
 
 namespace {
 
@@ -38,7 +40,9 @@ const std::vector<std::string>& keys_of(Type t) {
       {"camera", "frame", "line"},
       {"camera", "frame", "lines", "pixels"},
       {"camera", "ppm"},
-      {"time_us", "duration_us"}};
+      {"time_us", "duration_us"},
+      {"camera", "transfer"},
+      {"camera", "time_us", "duration_us"}};
   return k[size_t(t)];
 }
 
@@ -112,6 +116,7 @@ Fault parse_fault(const json& j, const std::string& key) {
   if (has("pixels")) f.pixels = int(r.integer("pixels", 1, 4096));
   if (has("lines")) f.lines = int(r.integer("lines", 1, 4096));
   if (has("ppm")) f.ppm = r.number("ppm", -10000, 10000);
+  if (has("transfer")) f.transfer = uint64_t(r.integer("transfer", 1, 1e9));
   return f;
 }
 
@@ -136,6 +141,7 @@ json to_json(const Fault& f) {
     else if (k == "pixels") j[k] = f.pixels;
     else if (k == "lines") j[k] = f.lines;
     else if (k == "ppm") j[k] = f.ppm;
+    else if (k == "transfer") j[k] = f.transfer;
   }
   return j;
 }
@@ -152,6 +158,12 @@ std::string place(const Fault& f) {
       break;
     case Type::kCameraPixclkDrift: std::snprintf(b, sizeof b, "%s pixclk %+g ppm", side(f.camera), f.ppm); break;
     case Type::kPuSlowConsumer: std::snprintf(b, sizeof b, "pu output fifo held full for %g us", f.duration_us); break;
+    case Type::kI2cNack:
+      std::snprintf(b, sizeof b, "i2c_%s transfer %llu", f.camera ? "right" : "left", (unsigned long long)f.transfer);
+      break;
+    case Type::kI2cSdaLow:
+      std::snprintf(b, sizeof b, "i2c_%s sda low for %g us", f.camera ? "right" : "left", f.duration_us);
+      break;
     case Type::kCameraGeometry:
       std::snprintf(b, sizeof b, "%s frame %llu as %dx%d", side(f.camera), (unsigned long long)f.frame, f.pixels,
                     f.lines);
@@ -167,7 +179,7 @@ std::string place(const Fault& f) {
 void check_against_run(const std::vector<Fault>& plan, double run_us) {
   for (size_t i = 0; i < plan.size(); ++i) {
     const Fault& f = plan[i];
-    if ((is_sram(f.type) || f.type == Type::kPuSlowConsumer) && f.time_us >= run_us) {
+    if (is_timed(f.type) && f.time_us >= run_us) {
       char b[200];
       std::snprintf(b, sizeof b, "configuration key 'faults.list[%zu]' \"time_us\" = %g is past the run (%g us)", i,
                     f.time_us, run_us);
@@ -193,6 +205,8 @@ Fault random_fault(std::mt19937_64& rng, const Bounds& b, const std::vector<Type
     case Type::kSramStuck: f.words = uint32_t(1 + pick(std::min<uint64_t>(4096, mem::SramArray::kWords - f.addr))); break;
     case Type::kSramBusStuck: f.duration_us = double(1 + pick(1000)); break;
     case Type::kPuSlowConsumer: f.duration_us = double(1 + pick(uint64_t(std::max(b.run_us / 10, 1.0)))); break;
+    case Type::kI2cNack: f.transfer = 1 + pick(std::max<uint64_t>(b.i2c_transfers, 1)); break;
+    case Type::kI2cSdaLow: f.duration_us = double(1 + pick(1000)); break;
     case Type::kCameraShortLine:
     case Type::kCameraLongLine: f.pixels = int(1 + pick(uint64_t(std::max(b.pixels / 2, 1)))); break;
     case Type::kCameraGeometry:

@@ -22,8 +22,10 @@ enum class Type {
   kCameraGeometry,    // one frame of `lines` x `pixels` instead of the configured size
   kCameraPixclkDrift, // the camera's oscillator off by `ppm` for the whole run
   kPuSlowConsumer,    // the PU's output FIFO drained late: the PU sees it full for a window
+  kI2cNack,           // the camera's I2C transfer number `transfer` (1-based) unanswered
+  kI2cSdaLow,         // the camera's SDA held low for a window
 };
-constexpr int kTypes = 10;
+constexpr int kTypes = 12;
 
 struct Fault {
   Type type = Type::kSramFlip;
@@ -39,12 +41,16 @@ struct Fault {
   int pixels = 0;          // short/long line: pixels; geometry: pixels per line
   int lines = 0;           // geometry: lines
   double ppm = 0;          // drift
+  uint64_t transfer = 1;   // kI2cNack
 };
 
 const std::vector<std::string>& type_names();  // in Type order
 const std::string& type_name(Type t);
 bool is_sram(Type t);
 bool is_camera(Type t);
+bool is_i2c(Type t);
+// Faults that act at a time_us (checked against the run's end).
+bool is_timed(Type t);
 // Where the fault is, for people: "sram word 0x01a2b3 bit 7", "camera_left frame 1 line 20".
 std::string place(const Fault& f);
 
@@ -63,9 +69,9 @@ struct Bounds {
   double run_us = 0;           // simulated time of the fault-free run
   uint64_t camera_frames = 1;  // camera frames started in it (per camera)
   int lines = 0, pixels = 0;   // gray lines per frame, pixels per line
+  uint64_t i2c_transfers = 0;  // I2C transfers per camera in it (firmware runs)
 };
-// One random fault: type uniformly among `types` (indices into type_names()), place and time
-// uniformly within the bounds.
+// One random fault: type uniformly among `types`, place and time uniformly within the bounds.
 Fault random_fault(std::mt19937_64& rng, const Bounds& b, const std::vector<Type>& types);
 
 }  // namespace stereovp::faults

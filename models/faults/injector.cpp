@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace stereovp::faults {
 
@@ -16,7 +17,7 @@ void apply_clock_faults(const std::vector<Fault>& plan, std::array<camera::Camer
 }
 
 FaultInjector::FaultInjector(std::vector<Fault> plan, mem::Ssram& sram, std::array<camera::CameraModule*, 2> cameras,
-                             pu::PuFifoDriver& pu, const mem::Clock& ctrl)
+                             pu::PuFifoDriver& pu, std::array<i2c::I2cBus*, 2> i2c, const mem::Clock& ctrl)
     : plan_(std::move(plan)), sram_(sram), ctrl_(ctrl), applied_ps_(plan_.size(), -1) {
   bool cam_faults[2] = {false, false};
   for (size_t i = 0; i < plan_.size(); ++i) {
@@ -32,15 +33,39 @@ FaultInjector::FaultInjector(std::vector<Fault> plan, mem::Ssram& sram, std::arr
       events_.push_back({ctrl_.at_or_after(mem::ps_t(std::llround((f.time_us + f.duration_us) * 1e6))), i, true});
       sram_.deny_dmi();  // every read through b_transport, where the bus acts
     }
+    if (is_i2c(f.type) && !i2c[size_t(f.camera)])
+      throw std::logic_error("fault injector: an I2C fault on a board without I2C (board_config checks it)");
     if (f.type == Type::kCameraPixclkDrift) applied_ps_[i] = 0;  // from power-up
     else if (is_camera(f.type)) cam_faults[f.camera] = true;
   }
+  for (int c = 0; c < 2; ++c)
+    if (i2c[size_t(c)]) set_up_i2c(c, *i2c[size_t(c)]);
   std::stable_sort(events_.begin(), events_.end(), [](const Event& a, const Event& b) { return a.cycle < b.cycle; });
   for (int c = 0; c < 2; ++c)
     if (cam_faults[c])
       cameras[size_t(c)]->set_line_input([this, c](uint64_t frame, int line, int w, int h, mem::ps_t t) {
         return line_input(c, frame, line, w, h, t);
       });
+}
+
+void FaultInjector::set_up_i2c(int camera, i2c::I2cBus& bus) {
+  i2c::I2cBus::Faults bf;
+  std::array<size_t, 2> which{~size_t(0), ~size_t(0)};  // the plan's NACK and SDA faults on this bus
+  for (size_t i = 0; i < plan_.size(); ++i) {
+    const Fault& f = plan_[i];
+    if (!is_i2c(f.type) || f.camera != camera) continue;
+    if (f.type == Type::kI2cNack) {
+      bf.nack_transfer = f.transfer;
+      which[0] = i;
+    } else {
+      bf.sda_low_from_ps = uint64_t(std::llround(f.time_us * 1e6));
+      bf.sda_low_to_ps = uint64_t(std::llround((f.time_us + f.duration_us) * 1e6));
+      which[1] = i;
+    }
+  }
+  if (which[0] == ~size_t(0) && which[1] == ~size_t(0)) return;
+  bf.acted = [this, which](int kind, uint64_t t) { mark(which[size_t(kind)], mem::ps_t(t)); };
+  bus.set_faults(std::move(bf));
 }
 
 void FaultInjector::mark(size_t i, mem::ps_t t) {

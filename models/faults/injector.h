@@ -11,7 +11,8 @@
 // with the values it started with.
 // Camera faults act on the lines the camera interface receives (CameraModule::set_line_input),
 // PIXCLK drift on the camera's clock before the board is built (apply_clock_faults), the PU's
-// slowed consumer on the PU driver's view of its output FIFO (PuFifoDriver::hold_output_full).
+// slowed consumer on the PU driver's view of its output FIFO (PuFifoDriver::hold_output_full),
+// I2C faults on the firmware's two-wire buses (I2cBus::Faults; null buses: no firmware).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -20,6 +21,7 @@
 
 #include "camera/camera_module.h"
 #include "faults/fault_plan.h"
+#include "i2c/i2c_bus.h"
 #include "pu/pu_fifo_driver.h"
 #include "sram/ssram.h"
 
@@ -31,7 +33,7 @@ void apply_clock_faults(const std::vector<Fault>& plan, std::array<camera::Camer
 class FaultInjector {
  public:
   FaultInjector(std::vector<Fault> plan, mem::Ssram& sram, std::array<camera::CameraModule*, 2> cameras,
-                pu::PuFifoDriver& pu, const mem::Clock& ctrl);
+                pu::PuFifoDriver& pu, std::array<i2c::I2cBus*, 2> i2c, const mem::Clock& ctrl);
 
   bool empty() const { return plan_.empty(); }
   // The controller's step limit (see above): `cycle` is the controller's current cycle, `limit`
@@ -52,6 +54,7 @@ class FaultInjector {
   void apply_due(uint64_t cycle);
   camera::CameraModule::LineIn line_input(int camera, uint64_t frame, int line, int width, int height, mem::ps_t t);
   void mark(size_t i, mem::ps_t t);
+  void set_up_i2c(int camera, i2c::I2cBus& bus);
 
   std::vector<Fault> plan_;
   mem::Ssram& sram_;

@@ -24,6 +24,12 @@ bool I2cBus::write_byte(uint8_t byte) {
     // Every slave must see the address byte, also to learn that it is not addressed.
     expect_address_ = false;
     ++counters_.transfers;
+    if (counters_.transfers == faults_.nack_transfer) {
+      if (faults_.acted) faults_.acted(0, now_ps_);
+      ++counters_.address_nacks;
+      ++counters_.nacks;
+      return false;
+    }
     for (I2cSlave* s : slaves_) {
       if (s->address(byte)) {
         addressed_.push_back(s);

@@ -5,6 +5,7 @@
 // slaves answer, ACK and data combine as a wired AND (a 0 from anyone wins), exactly as on the
 // real lines; with one slave per address that never matters.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace stereovp::i2c {
@@ -42,12 +43,30 @@ class I2cBus {
   bool busy() const { return in_transfer_; }  // between START and STOP
   const Counters& counters() const { return counters_; }
 
+  // Fault injection (models/faults). nack_transfer: the address byte of that transfer (1-based)
+  // is answered by nobody, as if it were garbled on the wire; SDA held low in [from, to) ps: the
+  // master loses arbitration there (I2cMasterCore::write_cmd) and no slave sees anything.
+  // `acted(kind, t)` is told each time one of them changes a command (kind 0: NACK, 1: SDA).
+  struct Faults {
+    uint64_t nack_transfer = 0;  // 0: none
+    uint64_t sda_low_from_ps = 0, sda_low_to_ps = 0;
+    std::function<void(int kind, uint64_t t_ps)> acted;
+  };
+  void set_faults(Faults f) { faults_ = std::move(f); }
+  bool sda_low_at(uint64_t t_ps) const { return t_ps >= faults_.sda_low_from_ps && t_ps < faults_.sda_low_to_ps; }
+  void sda_low_acted(uint64_t t_ps) const {
+    if (faults_.acted) faults_.acted(1, t_ps);
+  }
+  void set_time(uint64_t t_ps) { now_ps_ = t_ps; }  // the master's command time, for `acted`
+
  private:
   std::vector<I2cSlave*> slaves_;
   std::vector<I2cSlave*> addressed_;  // slaves that ACKed the current transfer's address byte
   bool in_transfer_ = false;
   bool expect_address_ = false;       // the next byte written is an address byte
   Counters counters_;
+  Faults faults_;
+  uint64_t now_ps_ = 0;
 };
 
 }  // namespace stereovp::i2c

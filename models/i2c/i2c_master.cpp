@@ -19,6 +19,7 @@ void I2cMasterCore::reset() {
   txr_ = 0;
   rxr_ = 0;
   rxack_ = false;
+  al_ = false;
   if_ = false;
   busy_ = false;
   pending_ = false;
@@ -58,6 +59,7 @@ void I2cMasterCore::settle(ps_t t) {
   busy_ = busy_at(busy_until_);
   rxr_ = next_rxr_;
   rxack_ = next_rxack_;
+  al_ = next_al_;
   if_ = true;
   pending_ = false;
   busy_rises_ = busy_falls_ = false;
@@ -94,7 +96,12 @@ void I2cMasterCore::write_cmd(uint32_t v, ps_t t) {
   const bool overspeed = scl_hz() > max_scl_hz_;
   bool ack = false;
   uint8_t byte = 0xFF;
-  if (!overspeed) {
+  const bool sda_low = bus_.sda_low_at(t);
+  if (sda_low) {
+    bus_.sda_low_acted(t);
+    byte = 0x00;
+  } else if (!overspeed) {
+    bus_.set_time(t);
     if (sta) bus_.start();
     if (do_write) ack = bus_.write_byte(txr_);
     if (do_read) byte = bus_.read_byte(master_ack);
@@ -105,7 +112,8 @@ void I2cMasterCore::write_cmd(uint32_t v, ps_t t) {
   busy_until_ = t + dur;
   next_rxr_ = do_read ? byte : rxr_;
   next_rxack_ = do_write ? !ack : do_read ? !master_ack : rxack_;
-  busy_rises_ = sta;
+  next_al_ = sda_low || (al_ && !sta);
+  busy_rises_ = sta && !sda_low;
   busy_rise_at_ = t + duration_ps(1);
   busy_falls_ = sto;
 
@@ -131,7 +139,8 @@ uint32_t I2cMasterCore::read_status(ps_t t) {
   if (busy_at(t)) s |= kStatusBusy;
   if (pending_) s |= kStatusTip;  // settle() cleared it if t reached the end
   if (if_) s |= kStatusIf;
-  return s;  // AL stays 0: this bus has a single master
+  if (al_) s |= kStatusAl;
+  return s;
 }
 
 bool I2cMasterCore::irq_line(ps_t t) {

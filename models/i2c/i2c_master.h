@@ -31,6 +31,9 @@
 // Interrupt: the callback is called from write_cmd, once per accepted command when IEN = 1 at
 // that time, with the completion time, so the board can raise its line exactly then.
 // irq_line(t) = IEN && IF is the core's level output for a board that polls.
+// Arbitration: this bus has one master, so AL only rises when SDA is held low (fault injection,
+// I2cBus::Faults): the command's first bit driven high reads low, the byte controller gives up
+// -- nothing reaches the slaves, IF is set, AL shows until a command with START clears it.
 #include <cstdint>
 #include <functional>
 
@@ -115,6 +118,7 @@ class I2cMasterCore {
   // Master-visible state as of the last settled command.
   uint8_t rxr_ = 0;
   bool rxack_ = false;
+  bool al_ = false;  // arbitration lost: only ever with SDA held low (a fault), cleared by a START
   bool if_ = false;
   bool busy_ = false;
 
@@ -123,6 +127,7 @@ class I2cMasterCore {
   ps_t busy_until_ = 0;
   uint8_t next_rxr_ = 0;
   bool next_rxack_ = false;
+  bool next_al_ = false;
   bool busy_rises_ = false;
   ps_t busy_rise_at_ = 0;
   bool busy_falls_ = false;

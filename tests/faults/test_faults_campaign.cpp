@@ -57,22 +57,25 @@ TEST_F(Campaign, ClassifiesEveryFaultAndSumsUp) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = lines_of(slurp(dir_ / "c" / "campaign.csv"));
   ASSERT_EQ(rows.size(), 13u);
-  EXPECT_EQ(rows[0], "id,type,place,time_us,applied,class,outputs_differ,differs_in,exit_status,detected_by,fault");
+  EXPECT_EQ(rows[0], "id,type,place,time_us,applied,class,recovered,outputs_differ,differs_in,exit_status,detected_by,fault");
   std::map<std::string, int> per_class;
   for (size_t i = 1; i < rows.size(); ++i) {
     const auto f = fields(rows[i]);
-    ASSERT_EQ(f.size(), 11u) << rows[i];
+    ASSERT_EQ(f.size(), 12u) << rows[i];
     const std::string& cls = f[5];
     ++per_class[cls];
     // The class follows from what the run said and what it wrote.
-    EXPECT_EQ(cls == "detected", !f[9].empty()) << rows[i];
+    EXPECT_EQ(cls == "detected", !f[10].empty()) << rows[i];
+    if (f[6] == "1") {
+      EXPECT_EQ(cls, "detected") << rows[i];
+    }
     if (cls == "sdc") {
-      EXPECT_EQ(f[6], "1") << rows[i];
+      EXPECT_EQ(f[7], "1") << rows[i];
     }
     if (cls == "masked") {
-      EXPECT_EQ(f[6], "0") << rows[i];
+      EXPECT_EQ(f[7], "0") << rows[i];
     }
-    EXPECT_EQ(f[6] == "1", !f[7].empty()) << rows[i];
+    EXPECT_EQ(f[7] == "1", !f[8].empty()) << rows[i];
     EXPECT_TRUE(fs::exists(dir_ / "c" / "runs" / f[0] / "stats.json")) << f[0];
   }
   EXPECT_EQ(per_class["masked"] + per_class["detected"] + per_class["sdc"], 12);
@@ -108,6 +111,28 @@ TEST_F(Campaign, TypesRestrictTheDraw) {
       EXPECT_EQ(f[5], "detected") << rows[i];
     }
   }
+}
+
+// With --firmware recover, every applied I2C fault is detected (the firmware logged it) and
+// recovered from (same exit status and disparity as the fault-free run).
+TEST_F(Campaign, RecoverRecoversFromI2cFaults) {
+  const auto r = faults("--campaign 4 --seed 2 --jobs 2 --firmware recover --types i2c_nack,i2c_sda_low --out " +
+                        (dir_ / "c").string() + kBoard);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = lines_of(slurp(dir_ / "c" / "campaign.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  int applied = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const auto f = fields(rows[i]);
+    if (f[4] != "1") continue;
+    ++applied;
+    EXPECT_EQ(f[5], "detected") << rows[i];
+    EXPECT_EQ(f[6], "1") << rows[i];
+  }
+  EXPECT_GT(applied, 0);
+  const auto no_fw = faults("--campaign 2 --types i2c_nack --out " + (dir_ / "x").string() + kBoard);
+  EXPECT_EQ(no_fw.status, 2);
+  EXPECT_NE(no_fw.err.find("needs --firmware"), std::string::npos) << no_fw.err;
 }
 
 TEST_F(Campaign, BadOptionsFailCleanly) {

@@ -38,9 +38,10 @@ class FaultRun : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   static std::string name() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
 
-  Outcome run(const std::string& tag, const std::string& fault_list) {
+  Outcome run(const std::string& tag, const std::string& fault_list, const std::string& extra = "") {
     const fs::path out = dir_ / tag;
-    std::string cmd = stereovp::testing::stereovp_binary().string() + " run --quiet --out " + out.string() + " " + kBoard;
+    std::string cmd =
+        stereovp::testing::stereovp_binary().string() + " run --quiet --out " + out.string() + " " + kBoard + extra;
     if (!fault_list.empty()) cmd += " --set 'faults.list=" + fault_list + "'";
     const auto r = run_command(cmd, dir_);
     Outcome res{r.status, r.err, {}, {}};
@@ -181,6 +182,57 @@ TEST_F(FaultRun, PuSlowConsumerStallsThePu) {
   EXPECT_GE(stalls, base_stalls + 19000);  // 2 ms at 10 MHz, less the stalls the hold absorbed
   EXPECT_GE(r.stats["pu"]["cycles"].get<uint64_t>(), b.stats["pu"]["cycles"].get<uint64_t>() + 19000);
   EXPECT_EQ(cv::countNonZero(r.disparity != b.disparity), 0);
+}
+
+// I2C faults act on the firmware's two-wire bus: a NACK on the first transfer (the sensor's
+// address byte) and SDA held low (the master loses arbitration) both reach the driver as an
+// error, and boot_capture fails (exit 5) with the bus counters saying why.
+TEST_F(FaultRun, I2cFaultsReachTheFirmware) {
+  const std::string fw = " --firmware boot_capture";
+  const Outcome clean = run("fw", "", fw);
+  ASSERT_EQ(clean.status, 0) << clean.err;
+  EXPECT_EQ(clean.stats["firmware"]["i2c"]["left"]["address_nacks"], 0);
+
+  const Outcome nack = run("nack", R"([{"type":"i2c_nack","camera":"left","transfer":1}])", fw);
+  EXPECT_EQ(nack.status, 5) << nack.err;
+  expect_applied(nack, "i2c_nack");
+  EXPECT_EQ(nack.stats["firmware"]["i2c"]["left"]["address_nacks"], 1);
+  EXPECT_NE(nack.stats["firmware"]["exit_code"], 0);
+
+  const Outcome sda = run("sda", R"([{"type":"i2c_sda_low","camera":"right","time_us":0,"duration_us":500000}])", fw);
+  EXPECT_EQ(sda.status, 5) << sda.err;
+  expect_applied(sda, "i2c_sda_low");
+  EXPECT_EQ(sda.stats["firmware"]["i2c"]["right"]["address_nacks"], 0);  // nothing reached the bus
+  EXPECT_NE(sda.stats["firmware"]["exit_code"], 0);
+
+  // Without firmware there is no I2C to fault: refused up front.
+  const Outcome direct = run("direct", R"([{"type":"i2c_nack","camera":"left","transfer":1}])");
+  EXPECT_EQ(direct.status, 2);
+  EXPECT_NE(direct.err.find("needs a firmware run"), std::string::npos) << direct.err;
+}
+
+// The recover scenario boots again after an I2C fault: the run ends clean (exit 0) with the
+// fault-free disparity, and the failed attempts show as logged errors. A fault the firmware
+// cannot see (a malformed camera frame) it does not recover from: the board reports the loss.
+TEST_F(FaultRun, RecoverBootsAgainAfterI2cFaults) {
+  const std::string fw = " --firmware recover";
+  const Outcome clean = run("fw", "", fw);
+  ASSERT_EQ(clean.status, 0) << clean.err;
+  EXPECT_EQ(clean.stats["firmware"]["errors_logged"], 0);
+  for (const std::string& f : {std::string(R"({"type":"i2c_nack","camera":"left","transfer":1})"),
+                               std::string(R"({"type":"i2c_nack","camera":"right","transfer":7})"),
+                               std::string(R"({"type":"i2c_sda_low","camera":"left","time_us":0,"duration_us":1500})")}) {
+    SCOPED_TRACE(f);
+    const Outcome r = run("rec", "[" + f + "]", fw);
+    EXPECT_EQ(r.status, 0) << r.err;
+    ASSERT_TRUE(r.stats.contains("faults"));
+    EXPECT_TRUE(r.stats["faults"][0]["applied"].get<bool>());
+    EXPECT_GT(r.stats["firmware"]["errors_logged"].get<uint64_t>(), 0u);
+    ASSERT_FALSE(r.disparity.empty());
+    EXPECT_EQ(cv::countNonZero(r.disparity != clean.disparity), 0);
+  }
+  const Outcome bad = run("bad_frame", R"([{"type":"camera_drop_line","camera":"left","frame":1,"line":3}])", fw);
+  EXPECT_EQ(bad.status, 4) << bad.err;
 }
 
 // Bad fault values: one error line naming the key, exit 2, no output files.
