@@ -21,7 +21,8 @@ std::vector<std::string> run_patterns() {
       ports + ".fifo.{depth,writes,reads,high_water,occupancy,write_stalls,read_stalls}",
       ports + ".fifo.{overflow,underflow}.{count,first_us,last_us}",
       "cameras.{left,right}.{fps,frame_pixclks,frames_captured,frames_dropped_by_design,frames_skipped_disabled,"
-      "frames_started,frames_with_overflow,pixclk_mhz,row_pixclks,source,words_lost,words_written}",
+      "frames_started,frames_with_overflow,frames_malformed,lines_malformed,pixclk_mhz,row_pixclks,source,words_lost,"
+      "words_written}",
       "pu.{arch,busy_cycles,core,cycles,frames,simulated_fps,simulated_mpds,stall_cycles,threshold,torn_frames}",
       "pu.per_frame.#.{cycles,frame,height,stall_cycles,start_us,threshold,torn_words,width}",
       "vga.{disparity_out_of_range,display_tears,first_underflow,last_underflow,frames_shown,frames_with_underflow,"
@@ -32,6 +33,8 @@ std::vector<std::string> run_patterns() {
       "image.{width,height}",
       "{data_lost,finished,simulated_s,wall_s,sim_to_wall}",
       "losses.#",
+      "faults.#.{type,place,applied,time_us}",
+      "faults.#.config.*",
       "firmware.{program,finished,exit_code,finish_us,reads,writes,bus_errors_seen,syncs,irq_waits,irq_timeouts,"
       "writes_behind_controller,errors_logged,leds,switches,pu_frames_released,pu_starts_late}",
       "firmware.bus.{transactions,unmapped}",
