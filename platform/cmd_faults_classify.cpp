@@ -1,7 +1,5 @@
 // The classification of one campaign run against the fault-free run (cmd_faults.h).
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 #include <set>
 
 #include "cmd_faults.h"

@@ -1,8 +1,9 @@
 #include "faults/fault_plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <set>
+#include <cstring>
 
 #include "golden/errors.h"
 #include "sram/sram_array.h"

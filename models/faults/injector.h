@@ -13,6 +13,7 @@
 // PIXCLK drift on the camera's clock before the board is built (apply_clock_faults), the PU's
 // slowed consumer on the PU driver's view of its output FIFO (PuFifoDriver::hold_output_full),
 // I2C faults on the firmware's two-wire buses (I2cBus::Faults; null buses: no firmware).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
