@@ -23,6 +23,10 @@
 #include "memctrl/engine.h"
 #include "pu/pu_fifo_driver.h"
 
+namespace stereovp::i2c {
+class I2cBus;
+}
+
 namespace stereovp::platform {
 
 class FirmwareBoard;
@@ -71,6 +75,9 @@ class BoardControl {
   virtual void report(BoardResult& res) const = 0;
   // The firmware side, for the trace (null without firmware).
   virtual FirmwareBoard* firmware_board() { return nullptr; }
+  // Camera c's I2C bus, where the control has one (firmware: the D5M's two-wire bus), for fault
+  // injection; the direct configuration writes the sensors' registers without I2C.
+  virtual i2c::I2cBus* i2c_bus(int) { return nullptr; }
 };
 
 }  // namespace stereovp::platform

@@ -35,6 +35,10 @@
 #include "sram/ssram.h"
 #include "vga/vga_module.h"
 
+namespace stereovp::i2c {
+class I2cBus;
+}
+
 namespace stereovp::platform {
 
 struct FirmwareBoardParts {
@@ -90,6 +94,7 @@ class FirmwareBoard {
   bool quiescent();
   nlohmann::json stats() const;
   std::vector<std::string> losses() const;  // bus-visible losses of the firmware side
+  i2c::I2cBus& i2c_bus(int camera);           // for fault injection (models/faults)
   bool failed() const;                       // the firmware did not return 0
   // The parts a trace watches (firmware_trace.h).
   FirmwareTraceTargets trace_targets();

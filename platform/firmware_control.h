@@ -36,6 +36,7 @@ class FirmwareControl : public BoardControl {
   std::optional<std::string> incomplete() const override { return std::nullopt; }  // exit 5 says it
   void report(BoardResult& res) const override;
   FirmwareBoard* firmware_board() override { return fw_.get(); }
+  i2c::I2cBus* i2c_bus(int c) override { return &fw_->i2c_bus(c); }
 
  private:
   const BoardConfig& cfg_;
