@@ -25,7 +25,20 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(STEREOVP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(STEREOVP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # No recovery: a UBSan report fails the test that hit it instead of scrolling past.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+option(STEREOVP_TSAN "Build with ThreadSanitizer (the tsan preset: the PNG writer thread's tests)" OFF)
+if(STEREOVP_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+# libFuzzer targets (tests/fuzz, the fuzz preset, clang): every library they link is instrumented
+# for coverage and checked by ASan + UBSan; the targets themselves link -fsanitize=fuzzer.
+option(STEREOVP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(STEREOVP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

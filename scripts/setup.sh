@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install every Debian 12 package stereovp needs, then configure and build Release into build/.
-# (dpkg-dev and file: cpack -G DEB computes the package's dependencies with dpkg-shlibdeps.)
+# (dpkg-dev and file: cpack -G DEB computes the package's dependencies with dpkg-shlibdeps; clang-14 and
+# libFuzzer: the fuzz targets of tests/fuzz, built by scripts/test_sanitizers.sh.)
 # Idempotent: when everything is installed it only runs the (ccache-backed) incremental build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +12,7 @@ PACKAGES=(
   libopencv-dev libgtest-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib munge slurm-wlm
   dpkg-dev file
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 
 missing=()

@@ -114,6 +114,24 @@ class VideoSource : public ImageSource {
   uint64_t next_ = 0;
 };
 
+// A sequence pattern goes to snprintf with the frame number as its one argument: it must hold
+// exactly one integer conversion (%d, %i or %u, with an optional 0 flag and width: %04d) and no
+// other conversion than %% -- anything else (%s, %n, two numbers) would read or write memory the
+// call does not have.
+bool one_number_conversion(const std::string& pattern) {
+  int numbers = 0;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') continue;
+    if (++i < pattern.size() && pattern[i] == '%') continue;
+    while (i < pattern.size() && pattern[i] == '0') ++i;
+    std::size_t digits = 0;
+    for (; i < pattern.size() && pattern[i] >= '0' && pattern[i] <= '9'; ++i) ++digits;
+    if (digits > 2 || i >= pattern.size() || (pattern[i] != 'd' && pattern[i] != 'i' && pattern[i] != 'u')) return false;
+    ++numbers;
+  }
+  return numbers == 1;
+}
+
 }  // namespace
 
 std::unique_ptr<ImageSource> still_image_source(const cv::Mat& image, const std::string& name) {
@@ -131,6 +149,8 @@ std::unique_ptr<ImageSource> open_image_source(const std::string& spec, const st
     return std::make_unique<FileListSource>(files, role, "directory " + spec);
   }
   if (spec.find('%') != std::string::npos) {
+    if (!one_number_conversion(spec))
+      throw InputError(role + " sequence '" + spec + "' must hold one frame-number conversion such as %04d (and %% for a %)");
     std::vector<std::string> files;
     for (int i = 0; i < 1000000; ++i) {
       char buf[4096];
