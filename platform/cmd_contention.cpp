@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "config.h"
 #include "golden/errors.h"
 #include "traffic/line_schedule.h"
 
@@ -181,6 +182,7 @@ const std::vector<ContentionKey>& contention_keys() {
 }
 
 std::pair<std::string, nlohmann::json> parse_set(const std::string& text) {
+  platform::check_utf8(text, "--set argument");
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError("--set '" + text + "' is not key=value");
   nlohmann::json value = nlohmann::json::parse(text.substr(eq + 1), nullptr, /*allow_exceptions=*/false);

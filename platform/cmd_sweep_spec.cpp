@@ -40,6 +40,12 @@ const ojson& member(const ojson& obj, const char* name, ojson::value_t type, con
   return v;
 }
 
+// obj[name] as a string, `fallback` when absent (a spec error when it is there but not a string).
+std::string string_member(const ojson& obj, const char* name, const char* fallback, const std::string& where) {
+  const ojson& v = member(obj, name, ojson::value_t::string, where);
+  return v.is_string() ? v.get<std::string>() : fallback;
+}
+
 unsigned decimals_of(double step) {
   unsigned d = 0;
   while (d < 9 && std::fabs(step * std::pow(10.0, d) - std::round(step * std::pow(10.0, d))) > 1e-9) ++d;
@@ -137,7 +143,7 @@ void parse_plots(Spec& s, const ojson& plots, const std::string& where) {
     return v.is_string() && std::find(s.metrics.begin(), s.metrics.end(), v.get<std::string>()) != s.metrics.end();
   };
   for (const ojson& p : plots) {
-    const std::string kind = p.is_object() ? p.value("kind", "") : "";
+    const std::string kind = p.is_object() ? string_member(p, "kind", "", where) : "";
     const bool lines = kind == "lines";
     if (!lines && kind != "heatmap") bad(where, "plot kind must be \"lines\" or \"heatmap\": " + p.dump());
     if (!is_key(p.value("x", ojson()))) bad(where, "plot x must be a swept key: " + p.dump());
@@ -149,7 +155,7 @@ void parse_plots(Spec& s, const ojson& plots, const std::string& where) {
     if (!only.is_object()) bad(where, "plot where must be an object of swept keys: " + p.dump());
     for (auto it = only.begin(); it != only.end(); ++it)
       if (!is_key(it.key())) bad(where, "plot where '" + it.key() + "' is not a swept key");
-    const std::string reduce = p.value("reduce", "max");
+    const std::string reduce = string_member(p, "reduce", "max", where);
     if (reduce != "max" && reduce != "min" && reduce != "mean") bad(where, "plot reduce must be max, min or mean");
   }
   s.plots = plots;
@@ -218,7 +224,7 @@ Spec load_spec(const std::string& path) {
                                                "metrics", "seed_keys", "plots", "slurm"};
   for (auto it = doc.begin(); it != doc.end(); ++it)
     if (!fields.count(it.key())) bad(where, "unknown field '" + it.key() + "'");
-  s.command = doc.value("command", "");
+  s.command = string_member(doc, "command", "", where);
   if (s.command != "contention" && s.command != "run") bad(where, "'command' must be \"contention\" or \"run\"");
   std::set<std::string> seen;  // every key once, over base, grid, random and seed_keys
   auto take = [&](const std::string& key, const char* part) {

@@ -108,6 +108,7 @@ json resolve_config(const std::string& file, const std::vector<std::string>& ove
     merge(cfg, user, default_config(), "", "configuration file '" + file + "'");
   }
   for (const auto& o : overrides) {
+    check_utf8(o, "--set argument " + std::to_string(&o - overrides.data() + 1));
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0) throw InputError("--set '" + o + "' is not key=value");
     const std::string key = o.substr(0, eq), text = o.substr(eq + 1);
@@ -121,5 +122,13 @@ json resolve_config(const std::string& file, const std::vector<std::string>& ove
 }
 
 void validate_config(const json& cfg) { (void)board_config(cfg); }
+
+void check_utf8(const std::string& text, const std::string& what) {
+  try {
+    (void)json(text).dump();
+  } catch (const json::type_error&) {
+    throw InputError(what + " is not valid UTF-8");
+  }
+}
 
 }  // namespace stereovp::platform

@@ -33,4 +33,8 @@ void validate_config(const nlohmann::json& cfg);
 void set_config_value(nlohmann::json& cfg, const std::string& dotted_key, const nlohmann::json& value,
                       const std::string& origin);
 
+// JSON text is UTF-8: a --set argument that is not would fail later, in an error message or in
+// config.json (nlohmann::json's dump throws). InputError "<what> is not valid UTF-8".
+void check_utf8(const std::string& text, const std::string& what);
+
 }  // namespace stereovp::platform

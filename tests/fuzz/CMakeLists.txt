@@ -18,7 +18,9 @@ function(stereovp_add_fuzz_target name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
-  file(MAKE_DIRECTORY ${regressions})
+  if(NOT EXISTS ${regressions})
+    set(regressions "")  # nothing found yet
+  endif()
   if(STEREOVP_FUZZ)
     set(exe fuzz_${name})
     add_executable(${exe} fuzz_${name}.cpp fuzz_support.cpp ${F_SOURCES})
@@ -26,10 +28,14 @@ function(stereovp_add_fuzz_target name)
     add_dependencies(fuzz_targets ${exe})
     # New inputs go to a build-tree folder (libFuzzer writes into the first one); the seeds and
     # regressions are read only. A crash leaves crash-<sha1> in the test's working directory.
+    set(dict "")
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict)
+      set(dict -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict)  # the vocabulary of a text format
+    endif()
     set(work ${CMAKE_CURRENT_BINARY_DIR}/${name})
     file(MAKE_DIRECTORY ${work}/corpus)
     add_test(NAME ${exe} COMMAND ${exe} -max_total_time=${STEREOVP_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
-             -print_final_stats=1 ${work}/corpus ${corpus} ${regressions}
+             -print_final_stats=1 ${dict} ${work}/corpus ${corpus} ${regressions}
              WORKING_DIRECTORY ${work})
     set_tests_properties(${exe} PROPERTIES LABELS "fuzz;libfuzzer" TIMEOUT 300
       ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1;ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
@@ -55,3 +61,9 @@ stereovp_add_fuzz_target(sweep_spec SOURCES ${FUZZ_SWEEP_SOURCES}
 stereovp_add_fuzz_target(image_source LIBS stereovp_camera)
 stereovp_add_fuzz_target(mmio LIBS stereovp_bus stereovp_irq stereovp_i2c_regs stereovp_systemc)
 stereovp_add_fuzz_target(d5m_i2c LIBS stereovp_i2c)
+
+# The findings as a user meets them (GCC build: it runs the stereovp executable).
+if(NOT STEREOVP_FUZZ)
+  stereovp_add_test(test_fuzz_findings SOURCES test_fuzz_findings.cpp LABELS fuzz cli TIMEOUT 120)
+  add_dependencies(test_fuzz_findings stereovp)
+endif()

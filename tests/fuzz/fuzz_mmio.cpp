@@ -120,6 +120,10 @@ std::uint64_t pick_address(stereovp::fuzz::Bytes& in, const Board& b) {
 
 }  // namespace
 
+// libsystemc.so's main() calls sc_main; this program's main is libFuzzer's (or the replay
+// driver's), which elaborates through board() instead, so SystemC's main and sc_main never run.
+extern "C" int sc_main(int, char**) { return 0; }
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   Board& b = board();
   static stereovp::timing::ps_t epoch = 0;  // past every access time of the earlier inputs
