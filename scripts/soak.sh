@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The soak (issue 17 §4; a benchmark, not a test): one long model-core run of the whole board,
-# printing its resident set size when frame 10, 100 and 1000 is on disk (sampled from /proc the
-# moment disparity_NNNN.png appears), the peak RSS (VmHWM), the losses stats.json reports and the
+# printing its resident set size when the processing unit has finished frame 10, 100 and 1000
+# (sampled from /proc), the peak RSS (VmHWM), the losses stats.json reports and the
 # wall time. Flat means RSS at 1000 frames within 5 % of RSS at 10; the speed issue wants the
 # peak within 300 MB. Exits 1 when either does not hold or the run lost data.
 # Usage: scripts/soak.sh [FRAMES] [extra `stereovp run` arguments...]  (default 1000; needs build/)
@@ -14,24 +14,32 @@ OUT=${KEEP:-$(mktemp -d)}
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$OUT"' EXIT
 mkdir -p "$OUT"
 
+# The run's progress line ("PU frame N/FRAMES", printed when stderr is a terminal) tells when a
+# frame is done: run under script(1) for a terminal, and sample /proc when N reaches a mark.
 start=$(date +%s.%N)
-"$BIN" run --quiet --core model --frames "$FRAMES" --out "$OUT/run" "$@" &
-pid=$!
-rss_kb() { awk -v k="$2" '$1 == k ":" {print $2}' "/proc/$1/status" 2>/dev/null; }
+cmd="$(printf '%q ' "$BIN" run --quiet --core model --frames "$FRAMES" --out "$OUT/run" "$@")"
+script -qefc "$cmd" /dev/null > "$OUT/progress" 2>&1 &
+runner=$!
+pid=""
+for _ in $(seq 100); do
+  pid=$(pgrep -n -f -- "--frames $FRAMES --out $OUT/run" || true)
+  [ -z "$pid" ] || break
+  sleep 0.1
+done
+[ -n "$pid" ] || { echo "soak: the run did not start" >&2; exit 2; }
+status_of() { awk -v k="$2" '$1 == k ":" {print $2}' "/proc/$1/status" 2>/dev/null; }
 declare -A at
-marks=(10 100 1000 "$FRAMES")
 peak=0
 while kill -0 "$pid" 2>/dev/null; do
-  for m in "${marks[@]}"; do
-    [ -z "${at[$m]:-}" ] || continue
-    [ -e "$OUT/run/$(printf 'disparity_%04d.png' $((m - 1)))" ] || continue
-    at[$m]=$(rss_kb "$pid" VmRSS)
+  frame=$(tr '\r' '\n' < "$OUT/progress" | sed -n 's|.*PU frame \([0-9]*\)/.*|\1|p' | tail -1)
+  for m in 10 100 1000; do
+    [ -z "${at[$m]:-}" ] && [ -n "$frame" ] && [ "$frame" -ge "$m" ] && at[$m]=$(status_of "$pid" VmRSS) || true
   done
-  hwm=$(rss_kb "$pid" VmHWM); [ -z "$hwm" ] || peak=$hwm
+  hwm=$(status_of "$pid" VmHWM); [ -z "$hwm" ] || peak=$hwm
   sleep 0.2
 done
 status=0
-wait "$pid" || status=$?
+wait "$runner" || status=$?
 wall=$(echo "$(date +%s.%N) - $start" | bc)
 
 python3 - "$OUT/run/stats.json" "$FRAMES" "$wall" "$status" "$peak" "${at[10]:-}" "${at[100]:-}" "${at[1000]:-}" <<'PY'
