@@ -1,0 +1,45 @@
+// One TRDB-D5M camera on a DE2-70 GPIO header, wired as Terasic's D5M kit wires it (the kit's
+// DE2-70 reference design, TRDB-D5M CD, DE2_70_D5M_XVGA.v): D[11:0] on GPIO[11:0] in reverse
+// order, LVAL on GPIO[17], FVAL on GPIO[18], PIXCLK into the header's clock input CLKIN_N,
+// XCLKIN from the clock output CLKOUT_N, RESET_N on GPIO[14], TRIGGER on GPIO[15], the two-wire
+// serial bus SCLK on GPIO[20] and SDATA on GPIO[19]. Every other header pin is left floating.
+`default_nettype none
+
+module d5m_header (
+  inout  wire [31:0] gpio,       // GPIO_0 or GPIO_1
+  input  wire        clkin_n,    // GPIO_CLKIN_N0/1: the sensor's PIXCLK
+  output wire        clkout_n,   // GPIO_CLKOUT_N0/1: the sensor's XCLKIN
+  // FPGA side
+  output wire        pixclk,
+  output wire        fval,
+  output wire        lval,
+  output wire [11:0] d,
+  input  wire        xclkin,
+  input  wire        reset_n,
+  input  wire        trigger,
+  input  wire        sclk_oe,    // open drain: 1 pulls SCLK low
+  input  wire        sdata_oe,   // open drain: 1 pulls SDATA low
+  output wire        sdata_in
+);
+  genvar i;
+  generate
+    for (i = 0; i < 12; i = i + 1) begin : g_d
+      assign d[i] = gpio[11 - i];
+    end
+  endgenerate
+  assign lval = gpio[17];
+  assign fval = gpio[18];
+  assign pixclk = clkin_n;
+  assign clkout_n = xclkin;
+  assign sdata_in = gpio[19];
+
+  assign gpio[13:12] = 2'bzz;
+  assign gpio[14] = reset_n;
+  assign gpio[15] = trigger;
+  assign gpio[16] = 1'bz;      // STROBE (sensor output, unused)
+  assign gpio[19] = sdata_oe ? 1'b0 : 1'bz;
+  assign gpio[20] = sclk_oe ? 1'b0 : 1'bz;
+  assign gpio[31:21] = {11{1'bz}};
+endmodule
+
+`default_nettype wire
