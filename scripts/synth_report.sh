@@ -3,11 +3,20 @@
 # memories kept as memories. Writes docs/resources.md. Not part of CI (minutes per architecture).
 #
 #   scripts/synth_report.sh [arch ...]      default: 1 2 3 4 5
+#   scripts/synth_report.sh --system [arch ...]
+#       the whole DE2-70 top (rtl/board/de2_70_top.v) in the thesis' configuration (LINE_WIDTH =
+#       640), LUT4 + FF + carry-chain LE model (scripts/yosys/synth_system.ys, `abc -fast -lut 4`);
+#       rewrites only the whole-system section of docs/resources.md. About 10-40 minutes per
+#       architecture on the shared 2-core machine (docs/resources.md gives the measured times).
 #   ABC_FAST_ARCHS="5" (default): architectures mapped with `abc -fast -lut 4` instead of `abc -lut 4`
 #   SYNTH_OUT=dir (default build-synth/): logs and per-arch statistics
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
+if [ "${1:-}" = "--system" ]; then
+  shift
+  exec bash scripts/yosys/synth_system.sh "$@"
+fi
 ARCHS=("$@")
 [ ${#ARCHS[@]} -gt 0 ] || ARCHS=(1 2 3 4 5)
 ABC_FAST_ARCHS=${ABC_FAST_ARCHS:-5}
@@ -29,5 +38,8 @@ for a in "${ARCHS[@]}"; do
   echo "   $(cat "$OUT/arch$a.time") s" >&2
 done
 
-python3 scripts/yosys/resources_md.py "$OUT" > docs/resources.md
+# The whole-system section (synth_report.sh --system) is kept as it is.
+python3 scripts/yosys/resources_md.py "$OUT" > "$OUT/resources.md"
+python3 scripts/yosys/resources_system_md.py --keep docs/resources.md >> "$OUT/resources.md"
+mv "$OUT/resources.md" docs/resources.md
 echo "wrote docs/resources.md" >&2

@@ -4,10 +4,7 @@
 # with STEREOVP_SIM_CLOCKS (the harness drives the clocks: the whole-system run's build).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-src=(rtl/board/de2_70_top.v rtl/board/board_pll.v rtl/board/d5m_header.v rtl/board/reset_sync.v
-     rtl/fifo/async_fifo.v rtl/fifo/fifomem.v rtl/fifo/sync_r2w.v rtl/fifo/sync_w2r.v
-     rtl/fifo/rptr_empty.v rtl/fifo/wptr_full.v
-     rtl/pu/pu_arch.v rtl/pu/stereo_pu.v rtl/pu/pu_linebuf.v rtl/pu/pu_cmp_node.v)
+read -r -a src <<< "$(bash rtl/board/sources.sh)"
 ts=$(mktemp --suffix=.v)
 trap 'rm -f "$ts"' EXIT
 echo '`timescale 1ps/1ps' > "$ts"
