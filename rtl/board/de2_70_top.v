@@ -10,13 +10,16 @@
 // With STEREOVP_SIM_CLOCKS (the Verilated whole-system run) the four PLL outputs are input ports
 // driven by the harness instead; the board's pin list is the one without it.
 // Switches and keys: KEY[0] resets the system (active low); SW[7:0] is the SIM threshold T
-// (thesis §3.2.2: "set through the switches"). LEDG[0] shows the PLL lock, LEDG[1] a busy PU.
+// (thesis §3.2.2: "set through the switches"); SW[17:16] the display (0 disparity, 1 left,
+// 2 right). LEDs: see "status" below.
 `default_nettype none
 
 module de2_70_top #(
   parameter ARCH       = 5,    // processing unit architecture 1..5 (rtl/pu/pu_arch.v)
   parameter LINE_WIDTH = 640,  // pixels per line: the PU's line buffers (thesis: fixed 640)
+  /* verilator lint_off UNUSEDPARAM */  // the harness sets the geometry with STEREOVP_SIM_CLOCKS
   parameter LINES      = 480,
+  /* verilator lint_on UNUSEDPARAM */
   parameter FIFO_ASIZE = 5     // 2**FIFO_ASIZE words per FIFO (thesis: 32)
 ) (
   // Oscillators
@@ -27,6 +30,8 @@ module de2_70_top #(
   input  wire        sim_clk_pu,
   input  wire        sim_clk_xclk,
   input  wire        sim_clk_vga,
+  input  wire [15:0] sim_width,   // the run's image geometry (the register map's job on a board)
+  input  wire [15:0] sim_height,
 `endif
   // Push buttons (active low), switches, LEDs
   input  wire [3:0]  iKEY,
@@ -79,14 +84,48 @@ module de2_70_top #(
     .c_mem(clk_mem), .c_pu(clk_pu), .c_xclk(clk_xclk), .c_vga(clk_vga), .locked(pll_locked));
 `endif
   wire arst_n = iKEY[0] & pll_locked;
-  wire mem_rst_n, pu_rst_n, vga_rst_n;
+  // The controller clock's FIFO sides take an asynchronous reset, the controller and the frame
+  // buffers a synchronous one: two trees, released in the same cycle.
+  wire mem_rst_n, mem_srst_n, pu_rst_n, vga_rst_n;
   reset_sync u_rst_mem (.clk(clk_mem), .arst_n(arst_n), .rst_n(mem_rst_n));
+  reset_sync u_rst_mems (.clk(clk_mem), .arst_n(arst_n), .rst_n(mem_srst_n));
   reset_sync u_rst_pu  (.clk(clk_pu),  .arst_n(arst_n), .rst_n(pu_rst_n));
   reset_sync u_rst_vga (.clk(clk_vga), .arst_n(arst_n), .rst_n(vga_rst_n));
 
+  // ---------------------------------------------------------------- geometry and layout
+  // The image geometry and the SSRAM layout of the direct configuration's double-buffered frames
+  // (platform/board_config.cpp, sram_layout): ceil(W/4) words per line, a line stride of at least
+  // the VGA's 160 words, buffers of S = stride * max(H, 480) words: left 0, S; right 2S, 3S;
+  // disparity 4S, 5S. On the board the geometry is the parameters; the whole-system run sets it
+  // per run, as firmware would through the register map.
+  localparam [18:0] VGA_WORDS = 19'd160, VGA_LINES = 19'd480;
+`ifdef STEREOVP_SIM_CLOCKS
+  wire [15:0] img_w = sim_width, img_h = sim_height;
+`else
+  wire [15:0] img_w = LINE_WIDTH[15:0], img_h = LINES[15:0];
+`endif
+  wire [18:0] wpl    = {5'd0, img_w[15:2]} + {18'd0, |img_w[1:0]};
+  wire [18:0] stride = wpl > VGA_WORDS ? wpl : VGA_WORDS;
+  wire [18:0] lines  = {3'd0, img_h};
+  wire [18:0] frame_lines = lines > VGA_LINES ? lines : VGA_LINES;
+  /* verilator lint_off UNUSEDSIGNAL */  // the product fits 19 bits for every layout that fits
+  wire [37:0] s_full = stride * frame_lines;
+  /* verilator lint_on UNUSEDSIGNAL */
+  wire [18:0] S = s_full[18:0];
+  wire [18:0] S2 = {S[17:0], 1'b0}, S3 = S2 + S, S4 = {S[16:0], 2'b00}, S5 = S4 + S;
+  wire [18:0] cam_base [0:3];
+  assign cam_base[0] = 19'd0;
+  assign cam_base[1] = S;
+  assign cam_base[2] = S2;
+  assign cam_base[3] = S3;
+
   // ---------------------------------------------------------------- cameras
-  wire [1:0]  cam_pixclk, cam_fval, cam_lval, cam_sdata;
+  // Left camera on GPIO_1 (the header Terasic's D5M kit uses), right camera on GPIO_0.
+  wire [1:0]  cam_pixclk, cam_fval, cam_lval;
   wire [11:0] cam_d [0:1];
+  /* verilator lint_off UNUSEDSIGNAL */  // the two-wire bus is not driven: see docs/board.md
+  wire [1:0]  cam_sdata;
+  /* verilator lint_on UNUSEDSIGNAL */
   d5m_header u_hdr_left (
     .gpio(GPIO_1), .clkin_n(GPIO_CLKIN_N1), .clkout_n(GPIO_CLKOUT_N1),
     .pixclk(cam_pixclk[0]), .fval(cam_fval[0]), .lval(cam_lval[0]), .d(cam_d[0]),
@@ -98,77 +137,191 @@ module de2_70_top #(
     .xclkin(clk_xclk), .reset_n(arst_n), .trigger(1'b1),
     .sclk_oe(1'b0), .sdata_oe(1'b0), .sdata_in(cam_sdata[1]));
 
+  // Camera interfaces and their write FIFOs W0 (left), W1 (right): PIXCLK -> controller clock.
+  localparam LW = FIFO_ASIZE + 1;  // FIFO level bits
+  wire [1:0]      cam_rst_n, can_capture, cap_en, cap_start_px, cap_start, too_wide, cam_ovf;
+  wire [1:0]      cam_winc, cam_wfull;
+  wire [31:0]     cam_wdata [0:1];
+  wire [3:0]      wp_rempty, wp_rinc;
+  wire [4*32-1:0] wp_rdata;
+  wire [4*LW-1:0] wp_rlevel;
+  genvar c;
+  generate
+    for (c = 0; c < 2; c = c + 1) begin : g_cam
+      reset_sync u_rst (.clk(cam_pixclk[c]), .arst_n(arst_n), .rst_n(cam_rst_n[c]));
+      sync_level u_cap (.clk(cam_pixclk[c]), .d(can_capture[c]), .q(cap_en[c]));
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire       fr_end, capturing;
+      wire [$clog2(LINE_WIDTH):0] line_px;
+      /* verilator lint_on UNUSEDSIGNAL */
+      camif #(.MAX_PIXELS(LINE_WIDTH)) u_camif (
+        .pixclk(cam_pixclk[c]), .rst_n(cam_rst_n[c]), .fval(cam_fval[c]), .lval(cam_lval[c]),
+        .d(cam_d[c]), .capture_en(cap_en[c]), .frame_start(cap_start_px[c]), .frame_end(fr_end),
+        .capturing(capturing), .line_pixels(line_px), .too_wide(too_wide[c]),
+        .wdata(cam_wdata[c]), .winc(cam_winc[c]), .wfull(cam_wfull[c]), .overflow(cam_ovf[c]));
+      sync_pulse u_start (
+        .src_clk(cam_pixclk[c]), .src_rst_n(cam_rst_n[c]), .src_pulse(cap_start_px[c]),
+        .dst_clk(clk_mem), .dst_rst_n(mem_srst_n), .dst_pulse(cap_start[c]));
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire [LW-1:0] wl;
+      /* verilator lint_on UNUSEDSIGNAL */
+      memctrl_fifo #(.DSIZE(32), .ASIZE(FIFO_ASIZE)) u_fifo (
+        .wclk(cam_pixclk[c]), .wrst_n(cam_rst_n[c]), .winc(cam_winc[c]), .wdata(cam_wdata[c]),
+        .wfull(cam_wfull[c]), .wlevel(wl),
+        .rclk(clk_mem), .rrst_n(mem_rst_n), .rinc(wp_rinc[c]), .rdata(wp_rdata[c*32 +: 32]),
+        .rempty(wp_rempty[c]), .rlevel(wp_rlevel[c*LW +: LW]));
+    end
+  endgenerate
+
   // ---------------------------------------------------------------- processing unit and its FIFOs
   // R0/R1: controller -> PU (left, right pixel words); W2: PU -> controller (disparity words).
-  wire        r0_winc, r1_winc, r0_wfull, r1_wfull, w2_rinc, w2_rempty;
-  wire [31:0] r0_wdata, r1_wdata, w2_rdata;
-  wire        l_empty, r_empty, l_rinc, r_rinc, o_full, o_winc;
-  wire [31:0] l_rdata, r_rdata, o_wdata;
-  async_fifo #(.DSIZE(32), .ASIZE(FIFO_ASIZE)) u_fifo_r0 (
-    .wclk(clk_mem), .wrst_n(mem_rst_n), .winc(r0_winc), .wdata(r0_wdata), .wfull(r0_wfull),
-    .rclk(clk_pu), .rrst_n(pu_rst_n), .rinc(l_rinc), .rdata(l_rdata), .rempty(l_empty));
-  async_fifo #(.DSIZE(32), .ASIZE(FIFO_ASIZE)) u_fifo_r1 (
-    .wclk(clk_mem), .wrst_n(mem_rst_n), .winc(r1_winc), .wdata(r1_wdata), .wfull(r1_wfull),
-    .rclk(clk_pu), .rrst_n(pu_rst_n), .rinc(r_rinc), .rdata(r_rdata), .rempty(r_empty));
-  async_fifo #(.DSIZE(32), .ASIZE(FIFO_ASIZE)) u_fifo_w2 (
-    .wclk(clk_pu), .wrst_n(pu_rst_n), .winc(o_winc), .wdata(o_wdata), .wfull(o_full),
-    .rclk(clk_mem), .rrst_n(mem_rst_n), .rinc(w2_rinc), .rdata(w2_rdata), .rempty(w2_rempty));
+  wire [3:0]      rp_winc, rp_wfull;
+  wire [31:0]     rp_wdata;
+  wire [4*LW-1:0] rp_wlevel;
+  wire            l_empty, r_empty, l_rinc, r_rinc, o_full, o_winc;
+  wire [31:0]     l_rdata, r_rdata, o_wdata;
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire [LW-1:0]   r0_rl, r1_rl, w2_wl, r2_rl;
+  /* verilator lint_on UNUSEDSIGNAL */
+  memctrl_fifo #(.DSIZE(32), .ASIZE(FIFO_ASIZE)) u_fifo_r0 (
+    .wclk(clk_mem), .wrst_n(mem_rst_n), .winc(rp_winc[0]), .wdata(rp_wdata), .wfull(rp_wfull[0]),
+    .wlevel(rp_wlevel[0 +: LW]),
+    .rclk(clk_pu), .rrst_n(pu_rst_n), .rinc(l_rinc), .rdata(l_rdata), .rempty(l_empty), .rlevel(r0_rl));
+  memctrl_fifo #(.DSIZE(32), .ASIZE(FIFO_ASIZE)) u_fifo_r1 (
+    .wclk(clk_mem), .wrst_n(mem_rst_n), .winc(rp_winc[1]), .wdata(rp_wdata), .wfull(rp_wfull[1]),
+    .wlevel(rp_wlevel[LW +: LW]),
+    .rclk(clk_pu), .rrst_n(pu_rst_n), .rinc(r_rinc), .rdata(r_rdata), .rempty(r_empty), .rlevel(r1_rl));
+  memctrl_fifo #(.DSIZE(32), .ASIZE(FIFO_ASIZE)) u_fifo_w2 (
+    .wclk(clk_pu), .wrst_n(pu_rst_n), .winc(o_winc), .wdata(o_wdata), .wfull(o_full), .wlevel(w2_wl),
+    .rclk(clk_mem), .rrst_n(mem_rst_n), .rinc(wp_rinc[2]), .rdata(wp_rdata[64 +: 32]),
+    .rempty(wp_rempty[2]), .rlevel(wp_rlevel[2*LW +: LW]));
 
-  // The threshold switches, brought into the PU's clock domain (quasi-static: two flops suffice).
-  reg [7:0] t_meta, t_pu;
-  always @(posedge clk_pu) begin
-    t_meta <= iSW[7:0];
-    t_pu <= t_meta;
-  end
-  wire        pu_busy, pu_done, pu_start;
+  // The threshold switches in the PU's clock domain (quasi-static).
+  wire [7:0] t_pu;
+  sync_level #(.W(8)) u_sync_t (.clk(clk_pu), .d(iSW[7:0]), .q(t_pu));
+  // The PU runs frame after frame; it waits on its input FIFOs, which the controller fills once
+  // both cameras' frames are complete (frame_go below).
+  wire        pu_busy, pu_done;
   wire [31:0] pu_frames, pu_stalls;
   pu_arch #(.ARCH(ARCH), .MAX_WIDTH(LINE_WIDTH)) u_pu (
-    .clk(clk_pu), .rst(~pu_rst_n), .start(pu_start),
-    .width(LINE_WIDTH[15:0]), .height(LINES[15:0]), .threshold(t_pu),
+    .clk(clk_pu), .rst(~pu_rst_n), .start(~pu_busy),
+    .width(img_w), .height(img_h), .threshold(t_pu),
     .busy(pu_busy), .done(pu_done), .frame_count(pu_frames), .stall_count(pu_stalls),
     .l_empty(l_empty), .l_rinc(l_rinc), .l_rdata(l_rdata),
     .r_empty(r_empty), .r_rinc(r_rinc), .r_rdata(r_rdata),
     .o_full(o_full), .o_winc(o_winc), .o_wdata(o_wdata));
 
-  // ---------------------------------------------------------------- pending blocks
-  // The camera interfaces (rtl/camif), the memory controller with the SSRAM pin interface
-  // (rtl/memctrl) and the VGA controller (rtl/vga) are integrated here as they land; until then
-  // the controller ports are idle, the SSRAM deselected and the DAC blanked.
-  assign pu_start = 1'b0;
-  assign r0_winc = 1'b0;
-  assign r1_winc = 1'b0;
-  assign r0_wdata = 32'd0;
-  assign r1_wdata = 32'd0;
-  assign w2_rinc = 1'b0;
-  assign oSRAM_A = 19'd0;
-  assign SRAM_DQ = 32'bz;
-  assign oSRAM_ADSC_N = 1'b1;
-  assign oSRAM_ADSP_N = 1'b1;
-  assign oSRAM_ADV_N = 1'b1;
-  assign oSRAM_BE_N = 4'hf;
-  assign oSRAM_CE1_N = 1'b1;
-  assign oSRAM_CE2 = 1'b0;
-  assign oSRAM_CE3_N = 1'b1;
+  // ---------------------------------------------------------------- VGA and its FIFO R2
+  localparam DMAX = (ARCH <= 2) ? 32 : 64;
+  wire [31:0] vga_rdata;
+  wire        vga_rempty, vga_rinc;
+  wire [1:0]  vga_mode;
+  sync_level #(.W(2)) u_sync_mode (.clk(clk_vga), .d(iSW[17:16]), .q(vga_mode));
+  memctrl_fifo #(.DSIZE(32), .ASIZE(FIFO_ASIZE)) u_fifo_r2 (
+    .wclk(clk_mem), .wrst_n(mem_rst_n), .winc(rp_winc[2]), .wdata(rp_wdata), .wfull(rp_wfull[2]),
+    .wlevel(rp_wlevel[2*LW +: LW]),
+    .rclk(clk_vga), .rrst_n(vga_rst_n), .rinc(vga_rinc), .rdata(vga_rdata), .rempty(vga_rempty),
+    .rlevel(r2_rl));
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire [1:0] vga_frame_mode;
+  wire       vga_frame_done, vga_clk_out;
+  /* verilator lint_on UNUSEDSIGNAL */
+  wire       vga_underflow;
+  vga_ctrl #(.NUM_DISPARITIES(DMAX)) u_vga (
+    .clk(clk_vga), .rst_n(vga_rst_n), .rdata(vga_rdata), .rempty(vga_rempty), .rinc(vga_rinc),
+    .mode(vga_mode), .video_en(1'b1), .frame_mode(vga_frame_mode), .underflow(vga_underflow),
+    .frame_done(vga_frame_done), .vga_clk(vga_clk_out), .vga_hs(oVGA_HS), .vga_vs(oVGA_VS),
+    .vga_blank_n(oVGA_BLANK_N), .vga_sync_n(oVGA_SYNC_N),
+    .vga_r(oVGA_R), .vga_g(oVGA_G), .vga_b(oVGA_B));
+  assign oVGA_CLOCK = ~clk_vga;  // the DAC samples mid-pixel (Terasic's designs do the same)
+
+  // ---------------------------------------------------------------- frame buffers
+  wire [8*16-1:0] st_frames;
+  wire [18:0]     cam_wbase [0:1], cam_rbase [0:1], cam_dbase [0:1];
+  wire [1:0]      read_go;
+  generate
+    for (c = 0; c < 2; c = c + 1) begin : g_fb
+      frame_bufs #(.AW(19)) u_fb (
+        .clk(clk_mem), .rst_n(mem_srst_n),
+        .base0(cam_base[2 * c]), .base1(cam_base[2 * c + 1]),
+        .capture_start(cap_start[c]),
+        .write_frames(st_frames[c*16 +: 16]), .read_frames(st_frames[(4 + c)*16 +: 16]),
+        .can_capture(can_capture[c]), .write_base(cam_wbase[c]), .read_base(cam_rbase[c]),
+        .read_go(read_go[c]), .display_base(cam_dbase[c]));
+    end
+  endgenerate
+  // The PU writes frame n into disparity buffer n % 2; the VGA shows the newest complete one
+  // (before any, the second), or a camera's newest frame (SW[17:16]: 0 disparity, 1 left, 2 right).
+  wire [15:0] disp_frames = st_frames[2*16 +: 16];
+  wire [18:0] disp_wbase = disp_frames[0] ? S5 : S4;
+  wire [18:0] disp_show = (disp_frames == 16'd0 || !disp_frames[0]) ? S5 : S4;
+  wire [1:0]  mem_mode;
+  sync_level #(.W(2)) u_sync_mmode (.clk(clk_mem), .d(iSW[17:16]), .q(mem_mode));
+  wire [18:0] vga_base = mem_mode == 2'd0 ? disp_show : mem_mode == 2'd2 ? cam_dbase[1] : cam_dbase[0];
+
+  // ---------------------------------------------------------------- memory controller
+  // Ports: W0 left camera, W1 right camera, W2 disparity, W3 spare (off); R0 PU left, R1 PU
+  // right, R2 VGA, R3 spare (off). Self-initiating, visiting W0..W3, R0..R3.
+  wire [8*19-1:0] cfg_base = {19'd0, vga_base, cam_rbase[1], cam_rbase[0],
+                              19'd0, disp_wbase, cam_wbase[1], cam_wbase[0]};
+  wire [8*19-1:0] cfg_wpl = {19'd0, VGA_WORDS, wpl, wpl, 19'd0, wpl, wpl, wpl};
+  wire [8*19-1:0] cfg_stride = {8{stride}};
+  wire [8*19-1:0] cfg_lines = {19'd0, VGA_LINES, lines, lines, 19'd0, lines, lines, lines};
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire       st_decide, st_busy, st_burst_first, st_burst_end, st_acc;
+  wire [2:0] st_port, st_acc_port;
+  /* verilator lint_on UNUSEDSIGNAL */
+  wire [31:0] dq_o, dq_i;
+  wire        dq_oe;
+  assign wp_rempty[3] = 1'b1;
+  assign wp_rdata[96 +: 32] = 32'd0;
+  assign wp_rlevel[3*LW +: LW] = {LW{1'b0}};
+  assign rp_wfull[3] = 1'b1;
+  assign rp_wlevel[3*LW +: LW] = {LW{1'b0}};
+  memctrl #(.ASIZE(FIFO_ASIZE), .READ_STOP(0), .AW(19)) u_memctrl (
+    .clk(clk_mem), .rst_n(mem_srst_n),
+    .cfg_policy(2'd0), .cfg_visit_order({3'd7, 3'd6, 3'd5, 3'd4, 3'd3, 3'd2, 3'd1, 3'd0}),
+    .cfg_visit_len(4'd8), .cfg_priority({6'd0, 3'd2, 3'd5, 3'd4, 3'd6, 3'd1, 3'd0}),
+    .cfg_priority_len(4'd6), .cfg_write_threshold({LW{1'b0}}), .cfg_read_threshold({LW{1'b0}}),
+    .cfg_max_burst(21'd0), .cfg_fp_length({LW{1'b0}}), .cfg_enable(8'b0111_0111),
+    .cfg_base(cfg_base), .cfg_words_per_line(cfg_wpl), .cfg_line_stride(cfg_stride),
+    .cfg_lines_per_frame(cfg_lines), .port_restart(8'd0),
+    .frame_go({2'b11, read_go, 4'b1111}),
+    .wp_rempty(wp_rempty), .wp_rdata(wp_rdata), .wp_rlevel(wp_rlevel), .wp_rinc(wp_rinc),
+    .rp_wfull(rp_wfull), .rp_wlevel(rp_wlevel), .rp_winc(rp_winc), .rp_wdata(rp_wdata),
+    .sram_a(oSRAM_A), .sram_dq_o(dq_o), .sram_dq_oe(dq_oe), .sram_dq_i(dq_i),
+    .sram_be_n(oSRAM_BE_N), .sram_adsc_n(oSRAM_ADSC_N), .sram_adsp_n(oSRAM_ADSP_N),
+    .sram_adv_n(oSRAM_ADV_N), .sram_oe_n(oSRAM_OE_N), .sram_we_n(oSRAM_WE_N),
+    .sram_gw_n(oSRAM_GW_N), .sram_ce1_n(oSRAM_CE1_N), .sram_ce2(oSRAM_CE2),
+    .sram_ce3_n(oSRAM_CE3_N),
+    .st_decide(st_decide), .st_busy(st_busy), .st_burst_first(st_burst_first),
+    .st_burst_end(st_burst_end), .st_port(st_port), .st_acc(st_acc), .st_acc_port(st_acc_port),
+    .st_frames(st_frames));
+  assign SRAM_DQ = dq_oe ? dq_o : 32'bz;
+  assign dq_i = SRAM_DQ;
   assign oSRAM_CLK = clk_mem;
-  assign oSRAM_GW_N = 1'b1;
-  assign oSRAM_OE_N = 1'b1;
-  assign oSRAM_WE_N = 1'b1;
-  assign oVGA_R = 10'd0;
-  assign oVGA_G = 10'd0;
-  assign oVGA_B = 10'd0;
-  assign oVGA_CLOCK = ~clk_vga;
-  assign oVGA_HS = 1'b1;
-  assign oVGA_VS = 1'b1;
-  assign oVGA_BLANK_N = 1'b0;
-  assign oVGA_SYNC_N = 1'b0;
 
   // ---------------------------------------------------------------- status
+  // LEDG: PLL lock, PU busy. LEDR[3:0]: sticky camera overflow (left, right), line too wide
+  // (left, right); LEDR[4]: VGA underflow seen; LEDR[17:8]: PU frames (low bits).
+  reg [1:0] ovf_seen, wide_seen;
+  reg       und_seen;
+  always @(posedge clk_mem)
+    if (!mem_srst_n) begin
+      ovf_seen <= 2'b00;
+      wide_seen <= 2'b00;
+    end else begin
+      ovf_seen <= ovf_seen | cam_ovf;      // pulses of other domains: LED-grade only
+      wide_seen <= wide_seen | too_wide;
+    end
+  always @(posedge clk_vga or negedge vga_rst_n)
+    if (!vga_rst_n) und_seen <= 1'b0;
+    else und_seen <= und_seen | vga_underflow;
   assign oLEDG = {7'd0, pu_busy, pll_locked};
-  assign oLEDR = iSW;
+  assign oLEDR = {pu_frames[9:0], 3'd0, und_seen, wide_seen, ovf_seen};
   /* verilator lint_off UNUSEDSIGNAL */
-  wire unused = ^{iKEY[3:1], cam_pixclk, cam_fval, cam_lval, cam_sdata, cam_d[0], cam_d[1],
-                  r0_wfull, r1_wfull, w2_rempty, w2_rdata, pu_done, pu_frames, pu_stalls,
-                  vga_rst_n, SRAM_DQ};
+  wire unused = ^{iKEY[3:1], iSW[15:8], pu_done, pu_frames[31:10], pu_stalls, wp_rinc[3], rp_winc[3],
+                  st_frames[127:96], st_frames[63:48]};
   /* verilator lint_on UNUSEDSIGNAL */
 endmodule
 

@@ -69,7 +69,7 @@ def parse(out, a):
         m = re.match(r"\$alu_(\d+)$", c)
         if m:
             carry += int(m.group(1)) * n
-    luts = cells.get("$lut", 0)
+    luts = sum(n for c, n in cells.items() if c.startswith("$lut"))
     ffs = sum(n for c, n in cells.items() if "DFF" in c or "SDFF" in c or "DLATCH" in c)
     m = re.search(r"\(length=(\d+)\)", read(f"{out}/arch{a}.ltp"))
     depth = int(m.group(1)) if m else None
