@@ -3,10 +3,15 @@
 // order, LVAL on GPIO[17], FVAL on GPIO[18], PIXCLK into the header's clock input CLKIN_N,
 // XCLKIN from the clock output CLKOUT_N, RESET_N on GPIO[14], TRIGGER on GPIO[15], the two-wire
 // serial bus SCLK on GPIO[20] and SDATA on GPIO[19]. Every other header pin is left floating.
+// The top builds the tristate pins from gpio_out/gpio_oe (one output enable per pin).
 `default_nettype none
 
 module d5m_header (
-  inout  wire [31:0] gpio,       // GPIO_0 or GPIO_1
+  /* verilator lint_off UNUSEDSIGNAL */  // inputs of the pins the FPGA drives or leaves floating
+  input  wire [31:0] gpio_in,    // GPIO_0 or GPIO_1
+  /* verilator lint_on UNUSEDSIGNAL */
+  output wire [31:0] gpio_out,
+  output wire [31:0] gpio_oe,
   input  wire        clkin_n,    // GPIO_CLKIN_N0/1: the sensor's PIXCLK
   output wire        clkout_n,   // GPIO_CLKOUT_N0/1: the sensor's XCLKIN
   // FPGA side
@@ -24,22 +29,18 @@ module d5m_header (
   genvar i;
   generate
     for (i = 0; i < 12; i = i + 1) begin : g_d
-      assign d[i] = gpio[11 - i];
+      assign d[i] = gpio_in[11 - i];
     end
   endgenerate
-  assign lval = gpio[17];
-  assign fval = gpio[18];
+  assign lval = gpio_in[17];
+  assign fval = gpio_in[18];
   assign pixclk = clkin_n;
   assign clkout_n = xclkin;
-  assign sdata_in = gpio[19];
+  assign sdata_in = gpio_in[19];
 
-  assign gpio[13:12] = 2'bzz;
-  assign gpio[14] = reset_n;
-  assign gpio[15] = trigger;
-  assign gpio[16] = 1'bz;      // STROBE (sensor output, unused)
-  assign gpio[19] = sdata_oe ? 1'b0 : 1'bz;
-  assign gpio[20] = sclk_oe ? 1'b0 : 1'bz;
-  assign gpio[31:21] = {11{1'bz}};
+  // Driven: RESET_N (14), TRIGGER (15); open drain: SDATA (19), SCLK (20); the rest floats.
+  assign gpio_out = {11'd0, 1'b0, 1'b0, 3'd0, trigger, reset_n, 14'd0};
+  assign gpio_oe  = {11'd0, sclk_oe, sdata_oe, 3'd0, 1'b1, 1'b1, 14'd0};
 endmodule
 
 `default_nettype wire

@@ -39,15 +39,31 @@ module de2_70_top #(
   output wire [8:0]  oLEDG,
   output wire [17:0] oLEDR,
   // Expansion headers: right camera on GPIO_0, left camera on GPIO_1
+`ifdef STEREOVP_SIM_CLOCKS
+  // A Verilated top-level inout holds one value, so the harness gets the FPGA's side of the
+  // bidirectional pins on ports of their own: the headers' pins are inputs (the harness does not
+  // look at the camera reset, trigger and serial-bus pins) and SRAM_DQ's drive comes out apart.
+  input  wire [31:0] GPIO_0,
+  input  wire        GPIO_CLKIN_N0,
+  output wire        GPIO_CLKOUT_N0,
+  input  wire [31:0] GPIO_1,
+`else
   inout  wire [31:0] GPIO_0,
   input  wire        GPIO_CLKIN_N0,
   output wire        GPIO_CLKOUT_N0,
   inout  wire [31:0] GPIO_1,
+`endif
   input  wire        GPIO_CLKIN_N1,
   output wire        GPIO_CLKOUT_N1,
   // Pipelined synchronous SSRAM, 512K x 32 (+4 parity bits, unused)
   output wire [18:0] oSRAM_A,
+`ifdef STEREOVP_SIM_CLOCKS
+  input  wire [31:0] SRAM_DQ,
+  output wire [31:0] sim_sram_dq_o,
+  output wire        sim_sram_dq_oe,
+`else
   inout  wire [31:0] SRAM_DQ,
+`endif
   output wire        oSRAM_ADSC_N,
   output wire        oSRAM_ADSP_N,
   output wire        oSRAM_ADV_N,
@@ -126,13 +142,29 @@ module de2_70_top #(
   /* verilator lint_off UNUSEDSIGNAL */  // the two-wire bus is not driven: see docs/board.md
   wire [1:0]  cam_sdata;
   /* verilator lint_on UNUSEDSIGNAL */
+`ifdef STEREOVP_SIM_CLOCKS
+  /* verilator lint_off UNUSEDSIGNAL */  // the harness does not look at the headers' outputs
+  wire [31:0] hdr_out [0:1], hdr_oe [0:1];
+  /* verilator lint_on UNUSEDSIGNAL */
+`else
+  wire [31:0] hdr_out [0:1], hdr_oe [0:1];
+  genvar b;
+  generate
+    for (b = 0; b < 32; b = b + 1) begin : g_gpio
+      assign GPIO_1[b] = hdr_oe[0][b] ? hdr_out[0][b] : 1'bz;
+      assign GPIO_0[b] = hdr_oe[1][b] ? hdr_out[1][b] : 1'bz;
+    end
+  endgenerate
+`endif
   d5m_header u_hdr_left (
-    .gpio(GPIO_1), .clkin_n(GPIO_CLKIN_N1), .clkout_n(GPIO_CLKOUT_N1),
+    .gpio_in(GPIO_1), .gpio_out(hdr_out[0]), .gpio_oe(hdr_oe[0]),
+    .clkin_n(GPIO_CLKIN_N1), .clkout_n(GPIO_CLKOUT_N1),
     .pixclk(cam_pixclk[0]), .fval(cam_fval[0]), .lval(cam_lval[0]), .d(cam_d[0]),
     .xclkin(clk_xclk), .reset_n(arst_n), .trigger(1'b1),
     .sclk_oe(1'b0), .sdata_oe(1'b0), .sdata_in(cam_sdata[0]));
   d5m_header u_hdr_right (
-    .gpio(GPIO_0), .clkin_n(GPIO_CLKIN_N0), .clkout_n(GPIO_CLKOUT_N0),
+    .gpio_in(GPIO_0), .gpio_out(hdr_out[1]), .gpio_oe(hdr_oe[1]),
+    .clkin_n(GPIO_CLKIN_N0), .clkout_n(GPIO_CLKOUT_N0),
     .pixclk(cam_pixclk[1]), .fval(cam_fval[1]), .lval(cam_lval[1]), .d(cam_d[1]),
     .xclkin(clk_xclk), .reset_n(arst_n), .trigger(1'b1),
     .sclk_oe(1'b0), .sdata_oe(1'b0), .sdata_in(cam_sdata[1]));
@@ -297,7 +329,12 @@ module de2_70_top #(
     .st_decide(st_decide), .st_busy(st_busy), .st_burst_first(st_burst_first),
     .st_burst_end(st_burst_end), .st_port(st_port), .st_acc(st_acc), .st_acc_port(st_acc_port),
     .st_frames(st_frames));
+`ifdef STEREOVP_SIM_CLOCKS
+  assign sim_sram_dq_o = dq_o;
+  assign sim_sram_dq_oe = dq_oe;
+`else
   assign SRAM_DQ = dq_oe ? dq_o : 32'bz;
+`endif
   assign dq_i = SRAM_DQ;
   assign oSRAM_CLK = clk_mem;
 
