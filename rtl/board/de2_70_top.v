@@ -61,6 +61,7 @@ module de2_70_top #(
   input  wire [31:0] SRAM_DQ,
   output wire [31:0] sim_sram_dq_o,
   output wire        sim_sram_dq_oe,
+  output wire [15:0] sim_disp_frames,  // disparity frames the controller has written (st_frames W2)
 `else
   inout  wire [31:0] SRAM_DQ,
 `endif
@@ -332,6 +333,7 @@ module de2_70_top #(
 `ifdef STEREOVP_SIM_CLOCKS
   assign sim_sram_dq_o = dq_o;
   assign sim_sram_dq_oe = dq_oe;
+  assign sim_disp_frames = disp_frames;
 `else
   assign SRAM_DQ = dq_oe ? dq_o : 32'bz;
 `endif
