@@ -10,7 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "faults/fault_plan.h"
 #include "memctrl/config.h"
+#include "time/time.h"
 #include "vga/vga_scanout.h"
 
 namespace stereovp::platform {
@@ -70,11 +72,21 @@ struct BoardConfig {
     bool enabled() const { return !program.empty(); }
   } firmware;
   LogConfig log;
+  // Not a configuration key: from command-line flags (--vcd-rtl, --trace-window).
+  struct Waveform {
+    std::string rtl_path;  // the Verilated PU's internal signals (pu.core rtl); empty: none
+    timing::ps_t from = 0, to = timing::kNever;  // simulated-time window of the dump, both ends included
+  } waveform;
+  std::vector<faults::Fault> faults;  // faults.list (docs/faults.md)
 };
 
 // Reads and checks a resolved configuration. Throws InputError naming the key at fault (checked
 // in the order of docs/platform.md's table; the first failing key is reported).
 BoardConfig board_config(const nlohmann::json& resolved);
+
+// Simulated seconds after which a run that has not finished stops: the firmware's time limit, or
+// for the direct configuration 20 frame times per frame (at least 1 s) for W x H images.
+double run_time_limit_s(const BoardConfig& cfg, int width, int height);
 
 // Where the frame buffers lie in the SSRAM (word addresses). Lines are at least one VGA line
 // (160 words) apart and buffers at least 480 lines long, so the VGA's fixed 640x480 window never

@@ -23,7 +23,13 @@
 #include "memctrl/engine.h"
 #include "pu/pu_fifo_driver.h"
 
+namespace stereovp::i2c {
+class I2cBus;
+}
+
 namespace stereovp::platform {
+
+class FirmwareBoard;
 
 // Where disparity frame n lies in the SSRAM, for reading it back.
 struct DisparityFrame {
@@ -67,6 +73,11 @@ class BoardControl {
   virtual std::optional<std::string> incomplete() const = 0;
   // The control's part of the result (firmware: its stats and exit).
   virtual void report(BoardResult& res) const = 0;
+  // The firmware side, for the trace (null without firmware).
+  virtual FirmwareBoard* firmware_board() { return nullptr; }
+  // Camera c's I2C bus, where the control has one (firmware: the D5M's two-wire bus), for fault
+  // injection; the direct configuration writes the sensors' registers without I2C.
+  virtual i2c::I2cBus* i2c_bus(int) { return nullptr; }
 };
 
 }  // namespace stereovp::platform

@@ -243,6 +243,8 @@ bool FirmwareBoard::quiescent() {
   return m.pu_regs.quiescent();
 }
 
+i2c::I2cBus& FirmwareBoard::i2c_bus(int camera) { return impl_->i2c[size_t(camera)].bus; }
+
 json FirmwareBoard::stats() const {
   const Impl& m = *impl_;
   const auto& rs = m.runner->stats();
@@ -304,6 +306,11 @@ std::vector<std::string> FirmwareBoard::losses() const {
       v.push_back(std::string("interrupt ") + f.name + ": " + std::to_string(m.irq.stats().overruns[f.lsb]) +
                   " events while still pending");
   return v;
+}
+
+FirmwareTraceTargets FirmwareBoard::trace_targets() {
+  Impl& m = *impl_;
+  return {m.runner.get(), &m.irq, {m.i2c[0].core.get(), m.i2c[1].core.get()}, &m.copy, m.p.ctrl};
 }
 
 }  // namespace stereovp::platform

@@ -28,11 +28,16 @@
 
 #include "camera/camera_module.h"
 #include "fifo/async_fifo.h"
+#include "firmware_trace.h"
 #include "golden/arch.h"
 #include "memctrl/memctrl.h"
 #include "pu/pu_module.h"
 #include "sram/ssram.h"
 #include "vga/vga_module.h"
+
+namespace stereovp::i2c {
+class I2cBus;
+}
 
 namespace stereovp::platform {
 
@@ -89,7 +94,10 @@ class FirmwareBoard {
   bool quiescent();
   nlohmann::json stats() const;
   std::vector<std::string> losses() const;  // bus-visible losses of the firmware side
+  i2c::I2cBus& i2c_bus(int camera);           // for fault injection (models/faults)
   bool failed() const;                       // the firmware did not return 0
+  // The parts a trace watches (firmware_trace.h).
+  FirmwareTraceTargets trace_targets();
 
  private:
   struct Impl;

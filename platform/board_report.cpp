@@ -70,13 +70,17 @@ json memory_json(De2_70& board, const SramLayout& layout, const json& ctrl) {
 
 }  // namespace
 
-json board_stats(De2_70& board, const BoardConfig& cfg, const SramLayout& layout, const RunFigures& run) {
-  json st;
+const char* stats_port_name(int p) {
   static const char* const kPortNames[mem::kPorts] = {"camera_left", "camera_right", "disparity", "spare_write",
                                                       "pu_left",     "pu_right",     "vga",       "spare_read"};
+  return kPortNames[p];
+}
+
+json board_stats(De2_70& board, const BoardConfig& cfg, const SramLayout& layout, const RunFigures& run) {
+  json st;
   // Per port: the controller's own export (words, bursts, MB/s, FIFO counters with first/last loss).
   const json ctrl = mem::controller_stats_json(board.engine(), run.simulated_s);
-  for (int p = 0; p < mem::kPorts; ++p) st["ports"][kPortNames[p]] = ctrl["ports"][size_t(p)];
+  for (int p = 0; p < mem::kPorts; ++p) st["ports"][stats_port_name(p)] = ctrl["ports"][size_t(p)];
   for (int c = 0; c < 2; ++c) st["cameras"][c == 0 ? "left" : "right"] =
         camera_json(board.camera(c), board.config().camera[size_t(c)].pixclk_hz, run.sources[size_t(c)]);
   const int W = board.config().pu.width, H = board.config().pu.height;
@@ -89,6 +93,7 @@ json board_stats(De2_70& board, const BoardConfig& cfg, const SramLayout& layout
   st["wall_s"] = run.wall_s;
   st["sim_to_wall"] = run.wall_s > 0 ? run.simulated_s / run.wall_s : 0.0;
   st["finished"] = run.finished;
+  st["faults"] = run.faults;
   return st;
 }
 
@@ -109,6 +114,10 @@ std::vector<std::string> port_losses(De2_70& board) {
 std::vector<std::string> board_losses(De2_70& board, const RunFigures& run) {
   std::vector<std::string> v;
   if (run.torn->torn_frames()) v.push_back(std::to_string(run.torn->torn_frames()) + " torn processing-unit frames");
+  for (int c = 0; c < 2; ++c)
+    if (const uint64_t n = board.camera(c).stats().frames_malformed)
+      v.push_back(std::string(c == 0 ? "camera_left" : "camera_right") + ": " + std::to_string(n) +
+                  " malformed frames (LVAL/FVAL off the geometry)");
   if (board.memctrl().bus_errors()) v.push_back(std::to_string(board.memctrl().bus_errors()) + " bus errors");
   return v;
 }

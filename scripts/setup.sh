@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install every Debian 12 package stereovp needs, then configure and build Release into build/.
-# (dpkg-dev and file: cpack -G DEB computes the package's dependencies with dpkg-shlibdeps.)
+# (dpkg-dev and file: cpack -G DEB computes the package's dependencies with dpkg-shlibdeps; clang-14 and
+# libFuzzer: the fuzz targets of tests/fuzz, built by scripts/test_sanitizers.sh.)
 # Idempotent: when everything is installed it only runs the (ccache-backed) incremental build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +11,9 @@ PACKAGES=(
   libsystemc-dev verilator yosys
   libopencv-dev libgtest-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib munge slurm-wlm
+  zlib1g-dev
   dpkg-dev file
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 
 missing=()
@@ -27,8 +30,9 @@ fi
 
 # The register map's generator tools (scripts/regmap/generate.sh and the regmap tests), pinned, in
 # the project's virtual environment .venv/. The build itself uses the committed generated files.
+# vcdvcd: the VCD reader of the trace tests (tests/trace/check_vcd.py).
 REGMAP_TOOLS=(systemrdl-compiler==1.33.0 peakrdl-cheader==1.1.0 peakrdl-markdown==1.0.3 peakrdl-ipxact==3.5.0
-  peakrdl-html==2.12.2)
+  peakrdl-html==2.12.2 vcdvcd==2.6.0)
 if ! .venv/bin/python - "${REGMAP_TOOLS[@]}" 2>/dev/null <<'EOF'
 import sys
 from importlib.metadata import version

@@ -14,7 +14,9 @@ nlohmann::json CameraStats::to_json() const {
           {"frames_skipped_disabled", frames_skipped_disabled},
           {"frames_with_overflow", frames_with_overflow},
           {"words_written", words_written},
-          {"words_lost", words_lost}};
+          {"words_lost", words_lost},
+          {"frames_malformed", frames_malformed},
+          {"lines_malformed", lines_malformed}};
 }
 
 CameraModule::CameraModule(sc_core::sc_module_name name, const Config& cfg, ImageSource& source)
@@ -63,6 +65,12 @@ const CameraStats& CameraModule::stats() {
   return stats_;
 }
 
+bool CameraModule::apply_line_input(uint64_t frame, int p, int width, int height, GrayLine& line) {
+  const LineIn in = line_input_(frame, p, width, height, clk_.edge(line.edges.front()));
+  if (in.pixels < width) CameraInterface::cut_line(line, in.pixels);
+  return in.pixels != width || in.extra_lines;
+}
+
 void CameraModule::run() {
   run_keeping_input_errors([this] { run_body(); });
 }
@@ -87,6 +95,9 @@ void CameraModule::run_body() {
     ++stats_.frames_started;
     next_start_ = start + g.frame_pixclks;
     if (observer_) observer_(frame, clk_.edge(start), clk_.edge(start + uint64_t(g.height) * g.row_pixclks));
+    if (probe_)
+      probe_->frame({frame, clk_.edge(start), clk_.edge(start + uint64_t(g.height) * g.row_pixclks), "undecided", start,
+                     g.row_pixclks, uint64_t(g.width), g.height, clk_.hz, clk_.phase_ps});
     const int lines = g.height / 2;
     // No word of a frame comes before its first B/G2 row: the FIFO may look that far already.
     const uint64_t first_word = CameraInterface::word_edge(start + g.row_pixclks, 0, g.width / 2);
@@ -96,13 +107,23 @@ void CameraModule::run_body() {
     wait_until(t_start);
     while (controller_time_ && controller_time_() < t_start) wait(sc_core::sc_time(1, sc_core::SC_US));
     const Skip skip = gate_(frame, t_start);
+    if (probe_) {
+      static const char* const kOutcome[] = {"captured", "dropped", "skipped", "bad_config"};
+      probe_->decided(frame, kOutcome[int(skip)]);
+    }
     if (skip == Skip::kNone) {
       D5mSensor::check_source_fits(g, cfg_.sensor, source_.size());
       const cv::Mat& img = source_.frame(frame);
       frame_seq_.push_back({pushed_, stats_.frames_captured});
       ++stats_.frames_captured;
+      bool malformed = false;
       for (int p = 0; p < lines; ++p) {
         interface_.convert_line(sensor_, img, p, start, line);
+        if (line_input_ && apply_line_input(frame, p, g.width / 2, lines, line)) {
+          ++stats_.lines_malformed;
+          if (!malformed) ++stats_.frames_malformed;
+          malformed = true;
+        }
         for (size_t k = 0; k < line.words.size(); ++k) schedule_.push(line.edges[k], line.words[k]);
         pushed_ += line.words.size();
         // No word until the next line's first one (or the end of the frame): declaring the gap

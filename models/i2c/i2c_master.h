@@ -31,6 +31,9 @@
 // Interrupt: the callback is called from write_cmd, once per accepted command when IEN = 1 at
 // that time, with the completion time, so the board can raise its line exactly then.
 // irq_line(t) = IEN && IF is the core's level output for a board that polls.
+// Arbitration: this bus has one master, so AL only rises when SDA is held low (fault injection,
+// I2cBus::Faults): the command's first bit driven high reads low, the byte controller gives up
+// -- nothing reaches the slaves, IF is set, AL shows until a command with START clears it.
 #include <cstdint>
 #include <functional>
 
@@ -38,6 +41,7 @@
 
 #include "regmap_gen.h"
 #include "time/time.h"
+#include "trace/probe.h"
 
 namespace stereovp::i2c {
 
@@ -94,6 +98,8 @@ class I2cMasterCore {
 
   ps_t busy_until() const { return busy_until_; }  // end of the last accepted command
   void set_irq(std::function<void(ps_t when)> irq) { irq_ = std::move(irq); }
+  // Trace (docs/observability.md): each command on the bus is reported; null = off.
+  void set_probe(trace::I2cProbe* p) { probe_ = p; }
 
   double scl_hz() const;           // f_SCL of the current PRESCALE
   ps_t scl_period_ps() const;      // T of the current PRESCALE, rounded
@@ -115,6 +121,7 @@ class I2cMasterCore {
   // Master-visible state as of the last settled command.
   uint8_t rxr_ = 0;
   bool rxack_ = false;
+  bool al_ = false;  // arbitration lost: only ever with SDA held low (a fault), cleared by a START
   bool if_ = false;
   bool busy_ = false;
 
@@ -123,11 +130,13 @@ class I2cMasterCore {
   ps_t busy_until_ = 0;
   uint8_t next_rxr_ = 0;
   bool next_rxack_ = false;
+  bool next_al_ = false;
   bool busy_rises_ = false;
   ps_t busy_rise_at_ = 0;
   bool busy_falls_ = false;
 
   std::function<void(ps_t)> irq_;
+  trace::I2cProbe* probe_ = nullptr;
   Counters counters_;
 };
 

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "trace/probe.h"
 #include "fifo/async_fifo.h"
 #include "time/time.h"
 #include "pu/pu_core.h"
@@ -76,8 +77,20 @@ class PuFifoDriver {
   uint64_t frames_started() const { return started_ + (start_high_ ? 1 : 0); }
   // Called once per finished frame, in the PU's time order.
   void on_frame_done(std::function<void(const PuFrameRecord&)> f) { frame_done_ = std::move(f); }
+  // Trace (docs/observability.md): frames and stall cycles are reported; null = off.
+  void set_probe(trace::PuProbe* p) { probe_ = p; }
   // Stop starting frames after this many (0 = no limit).
   void set_frame_limit(uint64_t n) { frame_limit_ = n; }
+  // Fault injection (models/faults): the output FIFO drained late -- the core sees it full at
+  // PU edges first .. end-1, whatever it holds.
+  void hold_output_full(uint64_t first_edge, uint64_t end_edge) { hold_first_ = first_edge, hold_end_ = end_edge; }
+
+  // Dumps the Verilated core's internal signals at the edges in [from, to], from the next edge on
+  // (PuCore::open_waveform, --vcd-rtl). Until the window has passed every edge is clocked, the
+  // idle ones too; what the FIFOs and the board see is the same.
+  void open_waveform(const std::string& path, timing::ps_t from, timing::ps_t to) {
+    core_->open_waveform({path, cfg_.clk, sim_edge_, from, to});
+  }
 
   // Simulates as far as the controller's progress allows; returns the next unsimulated edge.
   uint64_t advance();
@@ -126,6 +139,8 @@ class PuFifoDriver {
   std::function<void(const PuFrameRecord&)> frame_done_;
   std::function<FrameParams(uint64_t, uint64_t)> frame_params_;
   uint64_t frame_limit_ = 0;
+  uint64_t hold_first_ = 0, hold_end_ = 0;  // hold_output_full (empty: none)
+  bool held(uint64_t c) const { return c >= hold_first_ && c < hold_end_; }
   uint64_t next_edge_ = 0;  // published: edges < next_edge_ are visible to the FIFOs and the board
   // Simulated ahead: edges [next_edge_, sim_edge_) are computed, not yet published (all busy:
   // they lie inside a frame) and, if the frame ended among them, its record. sim_running_ is the
@@ -149,6 +164,9 @@ class PuFifoDriver {
   uint64_t started_ = 0, busy_cycles_ = 0, stall_total_ = 0;
   PuFrameRecord current_;
   std::vector<PuFrameRecord> frames_;
+  trace::PuProbe* probe_ = nullptr;
+  uint32_t probe_stalls_ = 0;  // the core's stall counter after the last traced edge
+  void report_stall(uint64_t c);
 };
 
 }  // namespace stereovp::pu

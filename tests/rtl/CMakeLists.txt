@@ -71,6 +71,7 @@ stereovp_add_test(test_memctrl_ssram
   SOURCES test_memctrl_ssram.cpp
   LIBS stereovp_sram_pins
   LABELS rtl memctrl sram)
+
 # The camera interface RTL against the camera model (no SystemC).
 stereovp_add_test(test_camif_rtl
   SOURCES camif_equiv_test.cpp
@@ -103,3 +104,8 @@ stereovp_add_test(test_vga_rtl
   LIBS stereovp_rtl_vga_tb_a5_d64 stereovp_rtl_vga_tb_a3_d32 stereovp_vga
   LABELS rtl vga
   TIMEOUT 600)
+
+# The DE2-70 top's Quartus settings against its port list (every port bit one pin, every assigned
+# name a port, no location twice), and each rule shown to catch a broken .qsf.
+add_test(NAME board_pins COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/board_pins_check.py --self-test ${PROJECT_SOURCE_DIR})
+set_tests_properties(board_pins PROPERTIES LABELS "rtl;board" TIMEOUT 120)
