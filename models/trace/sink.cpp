@@ -29,7 +29,7 @@ Sink::Sink(const std::string& path) : path_(path) {
   const fs::path p(path);
   tmp_ = (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
   if (ends_with(path, ".gz")) {
-    gz_ = gzopen(tmp_.c_str(), "wb6");
+    gz_ = gzopen(tmp_.c_str(), "wb1");  // level 1: several times faster than 6, files ~25 % larger
     if (!gz_) throw InputError("cannot write '" + path + "'");
   } else {
     file_ = std::fopen(tmp_.c_str(), "wb");

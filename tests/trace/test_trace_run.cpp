@@ -140,6 +140,55 @@ TEST(TraceRun, WindowKeepsOnlyItsEvents) {
   fs::remove_all(d);
 }
 
+// A firmware run: every register access of the runner (the router's transactions), interrupts,
+// I2C transactions with their ACKs, and the firmware's log lines.
+TEST(TraceRun, FirmwareRunShowsBusIrqAndI2c) {
+  const fs::path d = scratch("firmware");
+  const Traced r = run(d, "--firmware boot_capture --trace-tracks firmware,pu");
+  const json& fw = r.stats["firmware"];
+  EXPECT_EQ(events(r.trace, "i", 6, "bus").size(), fw["bus"]["transactions"].get<std::size_t>());
+  std::size_t raises = 0;
+  for (const json& e : events(r.trace, "i", 6, "irq")) raises += e["name"].get<std::string>().rfind("raise ", 0) == 0;
+  std::size_t expected_raises = 0;
+  for (const auto& [line, n] : fw["irq"].items()) expected_raises += n["raised"].get<std::size_t>();
+  EXPECT_EQ(raises, expected_raises);
+  const std::vector<json> i2c = events(r.trace, "X", 6, "i2c");
+  ASSERT_FALSE(i2c.empty());
+  for (const json& t : i2c) {
+    EXPECT_EQ(t["args"]["device"], "0x5D");  // the D5M's 0xBA
+    EXPECT_EQ(t["args"]["ack"], "ACK");
+  }
+  EXPECT_FALSE(events(r.trace, "i", 6, "log").empty());
+  bool named = false;
+  for (const json& b : events(r.trace, "i", 6, "bus")) named |= b["name"] == "PU.CTRL";
+  EXPECT_TRUE(named);
+  EXPECT_TRUE(events(r.trace, "X", 1).empty());  // memctrl not asked for
+  fs::remove_all(d);
+}
+
+// stereovp contention --trace: the study's ports, bursts as its figures count them.
+TEST(TraceRun, ContentionStudyTraces) {
+  const fs::path d = scratch("contention");
+  const auto c = run_command(bin() + " contention --frames 1 --sram-mhz 40 --json " + (d / "c.json").string() +
+                                 " --trace " + (d / "c.json.gz").string(),
+                             d);
+  ASSERT_TRUE(c.status == 0 || c.status == 4) << c.err;
+  const json res = load_json(d / "c.json"), t = load_trace(d / "c.json.gz");
+  std::map<int, std::uint64_t> bursts;
+  for (const json& b : events(t, "X", 1, "burst")) ++bursts[b["tid"].get<int>()];
+  std::uint64_t overflows = 0, lost = 0;
+  for (const json& i : events(t, "i", 2, "fifo")) overflows += i["name"].get<std::string>().find("overflow") != std::string::npos;
+  for (const json& p : res["run"]["ports"]) {
+    const int index = p["port"].get<std::string>()[1] - '0' + (p["port"].get<std::string>()[0] == 'R' ? 4 : 0);
+    EXPECT_EQ(bursts[index], p["bursts"].get<std::uint64_t>()) << p["port"];
+    lost += p["overflows"].get<std::uint64_t>();
+  }
+  EXPECT_EQ(overflows, lost);
+  EXPECT_GT(lost, 0u);  // 40 MHz loses camera words
+  EXPECT_EQ(t["otherData"]["command"], "contention");
+  fs::remove_all(d);
+}
+
 TEST(TraceRun, BadTraceOptionsFailBeforeAnythingIsWritten) {
   const fs::path d = scratch("bad");
   const std::string out = (d / "out").string(), t = (d / "t.json").string();
