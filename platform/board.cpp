@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <map>
 
 #include <systemc>
@@ -76,8 +77,8 @@ Sources open_sources(const BoardConfig::Input& in, const golden::ArchSpec& spec)
 // burst has landed. Installs the PU's one start gate and the controller's step limit.
 class Observers {
  public:
-  Observers(De2_70& board, BoardControl& control, board::TornFrameCheck& torn)
-      : board_(board), control_(control), torn_(torn) {}
+  Observers(De2_70& board, BoardControl& control, board::TornFrameCheck& torn, const DisparitySink& sink)
+      : board_(board), control_(control), torn_(torn), sink_(sink) {}
 
   void install() {
     mem::Controller& engine = board_.engine();
@@ -109,6 +110,8 @@ class Observers {
     for (auto& [n, m] : disparity_) v.push_back(m);
     return v;
   }
+  // The first InputError of the disparity sink (thrown inside the simulation, kept for after it).
+  const std::exception_ptr& sink_error() const { return sink_error_; }
 
  private:
   void watch_pu_input(mem::PortHooks& h, int c) {
@@ -164,16 +167,34 @@ class Observers {
         for (uint32_t i = 0; i < g->words_per_line; ++i)
           words.push_back(sram.word((g->base + y * g->stride + i) % mem::SramArray::kWords));
       cv::Mat m = pu::unpack_words(words, dw, dh);
-      disparity_[n] = dw == W && dh == H ? m : (dw >= W && dh == H ? m(cv::Rect(0, 0, W, H)).clone() : m);
+      cv::Mat frame = dw == W && dh == H ? m : (dw >= W && dh == H ? m(cv::Rect(0, 0, W, H)).clone() : m);
+      if (sink_ && int64_t(n) > latest_)
+        to_sink(std::move(frame));
+      else
+        disparity_[n] = frame;
       latest_ = int64_t(n);
       control_.disparity_done(n);
     }
     pending_.clear();
   }
 
+  // Frames reach the sink in increasing frame order, so its index is the frame's position among
+  // those read back (what disparity() would have numbered it).
+  void to_sink(cv::Mat frame) {
+    try {
+      if (!sink_error_) sink_(sunk_, std::move(frame));
+    } catch (const InputError&) {
+      sink_error_ = std::current_exception();
+    }
+    ++sunk_;
+  }
+
   De2_70& board_;
   BoardControl& control_;
   board::TornFrameCheck& torn_;
+  const DisparitySink& sink_;
+  std::size_t sunk_ = 0;
+  std::exception_ptr sink_error_;
   struct ShownFrame {  // the display frame the VGA port is reading
     uint64_t words = 0, tag = ~0ull;
     bool written = false, unwritten = false, mixed = false, torn = false;
@@ -227,7 +248,8 @@ BoardResult report(De2_70& board, BoardControl& control, const BoardConfig& cfg,
 
 }  // namespace
 
-BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress) {
+BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress,
+                      const DisparitySink& on_disparity) {
   const auto wall0 = std::chrono::steady_clock::now();
   configure_logging(cfg.log);
   Sources src = open_sources(cfg.input, golden::arch_spec(cfg.pu.arch));
@@ -240,7 +262,7 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
   board::TornFrameCheck torn(board.sram().array(), {port::kCamLeft, port::kCamRight}, platform_logger(),
                              control->handed_over());
   control->attach(board, torn);
-  Observers observers(board, *control, torn);
+  Observers observers(board, *control, torn, on_disparity);
   observers.install();
 
   Supervisor sup("supervisor");
@@ -253,6 +275,7 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
   };
   sc_core::sc_start(control->time_limit());
   if (tty) std::fprintf(stderr, "\n");
+  if (observers.sink_error()) std::rethrow_exception(observers.sink_error());
 
   RunFigures run;
   run.sources = src.names;

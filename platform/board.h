@@ -3,7 +3,9 @@
 // from the typed configuration, run under its control -- the platform's direct configuration
 // (direct_control.h) or a firmware program (firmware_control.h), behind one BoardControl seam
 // (board_control.h) -- and reported as stats.json and a loss list (board_report.h).
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +20,7 @@ namespace stereovp::platform {
 struct BoardResult {
   nlohmann::json stats;               // the stats.json document (docs/stats.md)
   std::vector<cv::Mat> disparity;     // raw disparity of each processing-unit frame, read from SRAM
+                                      // (empty when run_board handed them to on_disparity)
   bool data_lost = false;             // any overflow, underflow, torn frame or bus error
   std::vector<std::string> losses;    // what was lost, one line each
   bool firmware_failed = false;       // a firmware run whose program did not return 0 in time
@@ -29,6 +32,11 @@ struct BoardResult {
 // cfg.input (files) or, when both are empty, the built-in scene. Writes nothing itself but the
 // VGA screenshots (vga_png_pattern; empty: none).
 // Throws InputError for inputs the board cannot take (sizes, sensor limits).
-BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress);
+// on_disparity (optional) takes each disparity frame, in order (index 0, 1, ...), as soon as it is
+// read back, instead of BoardResult::disparity keeping all of them: a long run's memory stays flat.
+// An InputError it throws (a PNG that cannot be written) is rethrown after the simulation.
+using DisparitySink = std::function<void(std::size_t index, cv::Mat frame)>;
+BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress,
+                      const DisparitySink& on_disparity = {});
 
 }  // namespace stereovp::platform

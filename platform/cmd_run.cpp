@@ -117,13 +117,14 @@ void add_run_command(CLI::App& app) {
     // thread; all are on disk, or the first write error thrown, before stats.json is written.
     golden::ImageWriter png_writer;
     const golden::ScopedImageWriter install(png_writer);
-    platform::BoardResult r =
-        platform::run_board(board_cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true);
-    for (size_t n = 0; n < r.disparity.size(); ++n) {
+    // Each disparity map goes to the writer as soon as it is read back (a long run keeps none).
+    const auto write_disparity = [&](std::size_t n, cv::Mat frame) {
       char name[64];
       std::snprintf(name, sizeof name, "disparity_%04zu.png", n);
-      png_writer.submit((fs::path(o->out) / name).string(), std::move(r.disparity[n]));
-    }
+      png_writer.submit((fs::path(o->out) / name).string(), std::move(frame));
+    };
+    platform::BoardResult r = platform::run_board(board_cfg, (fs::path(o->out) / "vga_%04d.png").string(),
+                                                  /*progress=*/true, write_disparity);
     png_writer.flush();
     write_text(fs::path(o->out) / "stats.json", r.stats.dump(2));
     if (!o->quiet) {

@@ -118,6 +118,63 @@ std::uint64_t pick_address(stereovp::fuzz::Bytes& in, const Board& b) {
   return inst.base + blk.type().regs[r % blk.type().num_regs].offset;
 }
 
+struct Access {
+  std::uint64_t addr = 0;
+  tlm::tlm_command cmd = tlm::TLM_IGNORE_COMMAND;
+  std::uint32_t value = 0;
+  tlm::tlm_response_status status = tlm::TLM_INCOMPLETE_RESPONSE;
+};
+
+// One bus access as the input describes it (op: command, odd lengths, byte enables), at time t.
+Access issue(Board& b, stereovp::fuzz::Bytes& in, std::uint8_t op, stereovp::timing::ps_t t) {
+  Access a;
+  a.addr = pick_address(in, b);
+  a.cmd = op % 8 == 7 ? tlm::TLM_IGNORE_COMMAND : op & 1 ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND;
+  unsigned len = 4, width = 4;
+  if ((op & 0x30) == 0x30) {
+    len = in.u8() % 9;
+    width = in.u8() % 9;
+  }
+  std::array<unsigned char, 8> buf{};
+  a.value = in.u32();
+  std::memcpy(buf.data(), &a.value, 4);
+  std::array<unsigned char, 4> be{TLM_BYTE_ENABLED, TLM_BYTE_ENABLED, TLM_BYTE_ENABLED, TLM_BYTE_ENABLED};
+  const bool with_be = op & 0x40;
+  unsigned be_len = 4;
+  if (with_be && (op & 0x80)) {
+    for (auto& e : be) e = in.u8() & 1 ? TLM_BYTE_ENABLED : TLM_BYTE_DISABLED;
+    be_len = in.u8() % 5;
+  }
+  tlm::tlm_generic_payload gp;
+  gp.set_command(a.cmd);
+  gp.set_address(a.addr);
+  gp.set_data_ptr(buf.data());
+  gp.set_data_length(len);
+  gp.set_streaming_width(width);
+  if (with_be) {
+    gp.set_byte_enable_ptr(be.data());
+    gp.set_byte_enable_length(be_len);
+  }
+  gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  sc_core::sc_time delay(double(t), sc_core::SC_PS);
+  b.cpu.socket->b_transport(gp, delay);
+  a.status = gp.get_response_status();
+  if (!documented(a.status)) broken("access at " + std::to_string(a.addr) + " ended with " + gp.get_response_string());
+  if (gp.get_address() != a.addr) broken("the router did not restore the initiator's address");
+  return a;
+}
+
+// A plain block's register reads back the written value, masked.
+void check_plain_write(const Board& b, const Access& a) {
+  const int i = b.router.decode(a.addr);
+  if (a.status != tlm::TLM_OK_RESPONSE || a.cmd != tlm::TLM_WRITE_COMMAND || i < 0) return;
+  bus::RegisterBlock* blk = b.blocks[std::size_t(i)];
+  if (!b.is_plain(blk)) return;
+  const bus::Register* r = blk->at_offset(std::uint32_t(a.addr - rm::kBlocks[i].base));
+  if (r->desc().access == rm::Access::kReadWrite && r->value() != (a.value & r->desc().mask))
+    broken(r->name() + " holds " + std::to_string(r->value()) + " after a write of " + std::to_string(a.value));
+}
+
 }  // namespace
 
 // libsystemc.so's main() calls sc_main; this program's main is libFuzzer's (or the replay
@@ -141,50 +198,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       b.irq.raise(op & 0x0F ? in.u8() % stereovp::irq::kLines : 0, t + in.u8() * 1000000ull);
       continue;
     }
-    const std::uint64_t addr = pick_address(in, b);
-    const tlm::tlm_command cmd = op % 8 == 7 ? tlm::TLM_IGNORE_COMMAND : op & 1 ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND;
-    unsigned len = 4, width = 4;
-    if ((op & 0x30) == 0x30) {
-      len = in.u8() % 9;
-      width = in.u8() % 9;
-    }
-    std::array<unsigned char, 8> buf{};
-    const std::uint32_t value = in.u32();
-    std::memcpy(buf.data(), &value, 4);
-    std::array<unsigned char, 4> be{TLM_BYTE_ENABLED, TLM_BYTE_ENABLED, TLM_BYTE_ENABLED, TLM_BYTE_ENABLED};
-    const bool with_be = op & 0x40;
-    unsigned be_len = 4;
-    if (with_be && (op & 0x80)) {
-      for (auto& e : be) e = in.u8() & 1 ? TLM_BYTE_ENABLED : TLM_BYTE_DISABLED;
-      be_len = in.u8() % 5;
-    }
-    tlm::tlm_generic_payload gp;
-    gp.set_command(cmd);
-    gp.set_address(addr);
-    gp.set_data_ptr(buf.data());
-    gp.set_data_length(len);
-    gp.set_streaming_width(width);
-    if (with_be) {
-      gp.set_byte_enable_ptr(be.data());
-      gp.set_byte_enable_length(be_len);
-    }
-    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-    sc_core::sc_time delay(double(t), sc_core::SC_PS);
-    b.cpu.socket->b_transport(gp, delay);
-    const tlm::tlm_response_status s = gp.get_response_status();
-    if (!documented(s)) broken("access at 0x" + std::to_string(addr) + " ended with " + gp.get_response_string());
-    if (gp.get_address() != addr) broken("the router did not restore the initiator's address");
-    s == tlm::TLM_OK_RESPONSE ? ++seen.ok : ++seen.errors;
-    // A plain block's register reads back the written value, masked.
-    const int i = b.router.decode(addr);
-    if (s == tlm::TLM_OK_RESPONSE && cmd == tlm::TLM_WRITE_COMMAND && i >= 0 && b.is_plain(b.blocks[std::size_t(i)])) {
-      const bus::Register* r = b.blocks[std::size_t(i)]->at_offset(std::uint32_t(addr - rm::kBlocks[i].base));
-      if (r->desc().access == rm::Access::kReadWrite && r->value() != (value & r->desc().mask))
-        broken(r->name() + " holds 0x" + std::to_string(r->value()) + " after a write of " + std::to_string(value));
-    }
+    const Access a = issue(b, in, op, t);
+    a.status == tlm::TLM_OK_RESPONSE ? ++seen.ok : ++seen.errors;
+    check_plain_write(b, a);
     const Totals now = counted(b);
     if (now.ok - before.ok != seen.ok || now.errors - before.errors != seen.errors)
-      broken("responses and the blocks' and router's counters disagree after an access at " + std::to_string(addr));
+      broken("responses and the blocks' and router's counters disagree after an access at " + std::to_string(a.addr));
   }
   epoch = t + 1000000000ull;  // 1 ms after this input's last access
   return 0;
