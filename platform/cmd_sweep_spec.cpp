@@ -215,7 +215,7 @@ Spec load_spec(const std::string& path) {
   const std::string where = "'" + path + "'";
   try {
     s.document = ojson::parse(f);
-  } catch (const ojson::parse_error& e) {
+  } catch (const ojson::exception& e) {  // parse_error, or out_of_range for a number like 1e309
     bad(where, std::string("not valid JSON: ") + e.what());
   }
   const ojson& doc = s.document;

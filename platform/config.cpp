@@ -101,7 +101,7 @@ json resolve_config(const std::string& file, const std::vector<std::string>& ove
     json user;
     try {
       user = json::parse(f);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e309
       throw InputError("configuration file '" + file + "' is not valid JSON: " + e.what());
     }
     if (!user.is_object()) throw InputError("configuration file '" + file + "' must hold a JSON object");
