@@ -27,7 +27,7 @@ for _ in $(seq 100); do
   sleep 0.1
 done
 [ -n "$pid" ] || { echo "soak: the run did not start" >&2; exit 2; }
-status_of() { awk -v k="$2" '$1 == k ":" {print $2}' "/proc/$1/status" 2>/dev/null; }
+status_of() { awk -v k="$2" '$1 == k ":" {print $2}' "/proc/$1/status" 2>/dev/null || true; }  # the run may just have ended
 declare -A at
 peak=0
 while kill -0 "$pid" 2>/dev/null; do
