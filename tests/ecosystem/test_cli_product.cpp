@@ -135,7 +135,7 @@ TEST_F(Product, BashCompletionComesFromTheCliDefinition) {
   const fs::path built = fs::path(STEREOVP_BIN_DIR) / ".." / "share" / "bash-completion" / "completions" / "stereovp";
   EXPECT_EQ(slurp(dir_ / "stereovp.bash"), slurp(built)) << "the build's completion file is stale";
   const fs::path s = dir_ / "stereovp.bash";
-  EXPECT_EQ(complete(s, "stereovp \"\""), "--help -h --version scene match contention run sweep completion\n");
+  EXPECT_EQ(complete(s, "stereovp \"\""), "--help -h --version scene match contention run sweep faults completion\n");
   EXPECT_EQ(complete(s, "stereovp run --co"), "--config --core\n");
   EXPECT_EQ(complete(s, "stereovp run --core \"\""), "rtl model\n");
   EXPECT_EQ(complete(s, "stereovp run --firmware b"), "boot_capture\n");
@@ -144,6 +144,7 @@ TEST_F(Product, BashCompletionComesFromTheCliDefinition) {
   EXPECT_EQ(complete(s, "stereovp contention --read-stop l"), "lookahead\n");
   EXPECT_EQ(complete(s, "stereovp scene --seed 3 --w"), "--width\n");
   EXPECT_EQ(complete(s, "stereovp sweep --backend \"\""), "local slurm\n");
+  EXPECT_EQ(complete(s, "stereovp faults --ty"), "--types\n");
 }
 
 }  // namespace
