@@ -5,6 +5,7 @@ add_executable(stereovp
   cmd_match.cpp
   cmd_contention.cpp
   cmd_run.cpp
+  board_rtl.cpp
   cmd_sweep.cpp
   cmd_sweep_spec.cpp
   cmd_sweep_metrics.cpp
@@ -46,6 +47,7 @@ target_link_libraries(stereovp PRIVATE stereovp_golden CLI11::CLI11 nlohmann_jso
 target_compile_options(stereovp PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp PRIVATE stereovp_traffic)  # contention study
 target_link_libraries(stereovp PRIVATE stereovp_pu_rtl)  # match --impl rtl
+target_link_libraries(stereovp PRIVATE stereovp_board_rtl_verilated stereovp_sram_pins)  # run --board rtl
 target_link_libraries(stereovp PRIVATE stereovp_camera_sc stereovp_memctrl_tlm stereovp_sram stereovp_vga_sc
   stereovp_pu_sc stereovp_systemc)  # the board
 target_link_libraries(stereovp PRIVATE stereovp_firmware stereovp_i2c)  # firmware on the board

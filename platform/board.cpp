@@ -31,17 +31,8 @@ using timing::now_ps;
 using timing::ps_t;
 namespace port = mem::port;
 
-namespace {
-
-struct Sources {
-  std::array<std::unique_ptr<camera::ImageSource>, 2> src;
-  std::array<std::string, 2> names;
-  cv::Size size;
-};
-
-// The two cameras' inputs: image files, or the built-in scene; checked against the PU.
-Sources open_sources(const BoardConfig::Input& in, const golden::ArchSpec& spec) {
-  Sources s;
+BoardSources open_board_sources(const BoardConfig::Input& in, const golden::ArchSpec& spec) {
+  BoardSources s;
   if (in.scene()) {
     golden::SceneParams sp;
     sp.seed = in.scene_seed;
@@ -70,6 +61,8 @@ Sources open_sources(const BoardConfig::Input& in, const golden::ArchSpec& spec)
                      std::to_string(pu::kPuMaxWidth));
   return s;
 }
+
+namespace {
 
 // What the board watches itself, around the control's port hooks: the PU's input (torn frames),
 // the monitor (display tears), and each disparity frame, read back from the SSRAM once its last
@@ -230,7 +223,7 @@ BoardResult report(De2_70& board, BoardControl& control, const BoardConfig& cfg,
 BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern, bool progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   configure_logging(cfg.log);
-  Sources src = open_sources(cfg.input, golden::arch_spec(cfg.pu.arch));
+  BoardSources src = open_board_sources(cfg.input, golden::arch_spec(cfg.pu.arch));
   const SramLayout layout = sram_layout(cfg, src.size.width, src.size.height);
 
   const std::unique_ptr<BoardControl> control = make_control(cfg, layout);

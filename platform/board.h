@@ -8,10 +8,14 @@
 #include <string>
 #include <vector>
 
+#include <array>
+
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
 #include "board_config.h"
+#include "camera/image_source.h"
+#include "golden/arch.h"
 
 namespace stereovp::platform {
 
@@ -24,6 +28,15 @@ struct BoardResult {
   int firmware_exit = 0;
   std::string firmware_message;
 };
+
+// The two cameras' inputs: image files, or the built-in scene when cfg.input names none; checked
+// against the PU (equal sizes, at least the window, at most the line buffers). Throws InputError.
+struct BoardSources {
+  std::array<std::unique_ptr<camera::ImageSource>, 2> src;
+  std::array<std::string, 2> names;
+  cv::Size size;
+};
+BoardSources open_board_sources(const BoardConfig::Input& in, const golden::ArchSpec& spec);
 
 // Runs the board on a typed configuration (board_config.h). Left/right sources come from
 // cfg.input (files) or, when both are empty, the built-in scene. Writes nothing itself but the

@@ -12,6 +12,7 @@
 
 #include "board.h"
 #include "board_config.h"
+#include "board_rtl.h"
 #include "commands.h"
 #include "config.h"
 #include "firmware_loader.h"
@@ -33,6 +34,7 @@ struct RunOptions {
   std::string config, left, right, out = "out";
   std::optional<int> arch, frames, threshold;
   std::optional<std::string> core, firmware;
+  std::string board = "tlm";
   std::vector<std::string> sets;
   bool quiet = false;
 };
@@ -66,6 +68,11 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
                  "against the SDK by path (firmware.program)")
       ->type_name("{" + builtins + "}|PATH.so")
       ->default_str("none");
+  cmd.add_option("--board", o.board,
+                 "The board: tlm (the SystemC/TLM models) or rtl (the Verilated de2_70_top on pin-level "
+                 "cameras and SSRAM, docs/board.md)")
+      ->check(CLI::IsMember({"tlm", "rtl"}))
+      ->capture_default_str();
   cmd.add_option("--out", o.out, "Output directory (created)")->capture_default_str();
   cmd.add_option("--set", o.sets, "Configuration override key=value (repeatable; keys: docs/platform.md)")
       ->type_name("KEY=VALUE");
@@ -74,6 +81,40 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
       "Example:\n"
       "  stereovp run --arch 5 --core rtl --frames 2 --out out/run --set clocks.sram_mhz=40\n"
       "  stereovp run --config out/run/config.json --out out/again   # the same run again");
+}
+
+// disparity_NNNN.png of each frame, encoded on the writer's thread.
+void submit_disparity(const std::filesystem::path& out, std::vector<cv::Mat>& frames, golden::ImageWriter& w) {
+  for (size_t n = 0; n < frames.size(); ++n) {
+    char name[64];
+    std::snprintf(name, sizeof name, "disparity_%04zu.png", n);
+    w.submit((out / name).string(), std::move(frames[n]));
+  }
+}
+
+void print_summary(const nlohmann::json& s, bool data_lost, const std::string& out) {
+  std::printf("stereovp run: arch %d (%s core), %dx%d, %llu PU frames in %.1f ms simulated, %.2f s wall\n",
+              s["pu"]["arch"].get<int>(), s["pu"]["core"].get<std::string>().c_str(),
+              s["image"]["width"].get<int>(), s["image"]["height"].get<int>(),
+              static_cast<unsigned long long>(s["pu"]["frames"].get<uint64_t>()), s["simulated_s"].get<double>() * 1e3,
+              s["wall_s"].get<double>());
+  std::printf("  PU %.2f fps simulated, %.1f MPDS; cameras %.2f fps, captured %llu/%llu left, %llu/%llu right\n",
+              s["pu"]["simulated_fps"].get<double>(), s["pu"]["simulated_mpds"].get<double>(),
+              s["cameras"]["left"]["fps"].get<double>(),
+              static_cast<unsigned long long>(s["cameras"]["left"]["frames_captured"].get<uint64_t>()),
+              static_cast<unsigned long long>(s["cameras"]["left"]["frames_started"].get<uint64_t>()),
+              static_cast<unsigned long long>(s["cameras"]["right"]["frames_captured"].get<uint64_t>()),
+              static_cast<unsigned long long>(s["cameras"]["right"]["frames_started"].get<uint64_t>()));
+  std::printf("  %s -> %s\n", data_lost ? "DATA LOST" : "no data lost", out.c_str());
+}
+
+// The RTL board (platform/board_rtl.h) reports what its pins and counters show.
+void print_rtl_summary(const nlohmann::json& s, bool data_lost, const std::string& out) {
+  std::printf("stereovp run --board rtl: arch %d, %dx%d, %zu disparity frames in %.1f ms simulated, %.2f s wall\n",
+              s["pu"]["arch"].get<int>(), s["image"]["width"].get<int>(), s["image"]["height"].get<int>(),
+              s["pu"]["disparity_frames_read_back"].get<size_t>(), s["simulated_s"].get<double>() * 1e3,
+              s["wall_s"].get<double>());
+  std::printf("  %s -> %s\n", data_lost ? "DATA LOST" : "no data lost", out.c_str());
 }
 
 }  // namespace
@@ -105,6 +146,7 @@ void add_run_command(CLI::App& app) {
         cfg["firmware"]["program"] = std::filesystem::absolute(program).lexically_normal().string();
     }
     const platform::BoardConfig board_cfg = platform::board_config(cfg);
+    if (o->board == "rtl") platform::check_board_rtl(board_cfg);  // refused before anything is written
 
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -117,31 +159,14 @@ void add_run_command(CLI::App& app) {
     // thread; all are on disk, or the first write error thrown, before stats.json is written.
     golden::ImageWriter png_writer;
     const golden::ScopedImageWriter install(png_writer);
+    const bool rtl = o->board == "rtl";
     platform::BoardResult r =
-        platform::run_board(board_cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true);
-    for (size_t n = 0; n < r.disparity.size(); ++n) {
-      char name[64];
-      std::snprintf(name, sizeof name, "disparity_%04zu.png", n);
-      png_writer.submit((fs::path(o->out) / name).string(), std::move(r.disparity[n]));
-    }
+        rtl ? platform::run_board_rtl(board_cfg, /*progress=*/!o->quiet)
+            : platform::run_board(board_cfg, (fs::path(o->out) / "vga_%04d.png").string(), /*progress=*/true);
+    submit_disparity(o->out, r.disparity, png_writer);
     png_writer.flush();
     write_text(fs::path(o->out) / "stats.json", r.stats.dump(2));
-    if (!o->quiet) {
-      const auto& s = r.stats;
-      std::printf("stereovp run: arch %d (%s core), %dx%d, %llu PU frames in %.1f ms simulated, %.2f s wall\n",
-                  s["pu"]["arch"].get<int>(), s["pu"]["core"].get<std::string>().c_str(),
-                  s["image"]["width"].get<int>(), s["image"]["height"].get<int>(),
-                  static_cast<unsigned long long>(s["pu"]["frames"].get<uint64_t>()), s["simulated_s"].get<double>() * 1e3,
-                  s["wall_s"].get<double>());
-      std::printf("  PU %.2f fps simulated, %.1f MPDS; cameras %.2f fps, captured %llu/%llu left, %llu/%llu right\n",
-                  s["pu"]["simulated_fps"].get<double>(), s["pu"]["simulated_mpds"].get<double>(),
-                  s["cameras"]["left"]["fps"].get<double>(),
-                  static_cast<unsigned long long>(s["cameras"]["left"]["frames_captured"].get<uint64_t>()),
-                  static_cast<unsigned long long>(s["cameras"]["left"]["frames_started"].get<uint64_t>()),
-                  static_cast<unsigned long long>(s["cameras"]["right"]["frames_captured"].get<uint64_t>()),
-                  static_cast<unsigned long long>(s["cameras"]["right"]["frames_started"].get<uint64_t>()));
-      std::printf("  %s -> %s\n", r.data_lost ? "DATA LOST" : "no data lost", o->out.c_str());
-    }
+    if (!o->quiet) (rtl ? print_rtl_summary : print_summary)(r.stats, r.data_lost, o->out);
     for (const auto& l : r.losses) std::fprintf(stderr, "stereovp: lost: %s\n", l.c_str());
     if (r.data_lost) command_status() = kExitDataLost;
     if (r.firmware_failed) {

@@ -2,3 +2,4 @@
 add_subdirectory(pu)
 add_subdirectory(fifo)
 add_subdirectory(camif)
+add_subdirectory(board)

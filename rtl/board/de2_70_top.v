@@ -62,6 +62,8 @@ module de2_70_top #(
   output wire [31:0] sim_sram_dq_o,
   output wire        sim_sram_dq_oe,
   output wire [15:0] sim_disp_frames,  // disparity frames the controller has written (st_frames W2)
+  output wire [31:0] sim_pu_frames,    // PU frames completed
+  output wire [31:0] sim_pu_stalls,    // stall cycles of the PU's current / last frame
 `else
   inout  wire [31:0] SRAM_DQ,
 `endif
@@ -149,11 +151,16 @@ module de2_70_top #(
   /* verilator lint_on UNUSEDSIGNAL */
 `else
   wire [31:0] hdr_out [0:1], hdr_oe [0:1];
+  // Tristates only on the pins the FPGA ever drives (RESET_N, TRIGGER, SDATA, SCLK): a pin with
+  // no driver stays a plain input (Yosys reads a constantly disabled tristate as its own 'z').
+  localparam [31:0] HDR_DRIVEN = (32'd1 << 14) | (32'd1 << 15) | (32'd1 << 19) | (32'd1 << 20);
   genvar b;
   generate
     for (b = 0; b < 32; b = b + 1) begin : g_gpio
-      assign GPIO_1[b] = hdr_oe[0][b] ? hdr_out[0][b] : 1'bz;
-      assign GPIO_0[b] = hdr_oe[1][b] ? hdr_out[1][b] : 1'bz;
+      if (HDR_DRIVEN[b]) begin : g_out
+        assign GPIO_1[b] = hdr_oe[0][b] ? hdr_out[0][b] : 1'bz;
+        assign GPIO_0[b] = hdr_oe[1][b] ? hdr_out[1][b] : 1'bz;
+      end
     end
   endgenerate
 `endif
@@ -232,12 +239,16 @@ module de2_70_top #(
   // The threshold switches in the PU's clock domain (quasi-static).
   wire [7:0] t_pu;
   sync_level #(.W(8)) u_sync_t (.clk(clk_pu), .d(iSW[7:0]), .q(t_pu));
-  // The PU runs frame after frame; it waits on its input FIFOs, which the controller fills once
-  // both cameras' frames are complete (frame_go below).
+  // The PU starts a frame once both cameras have a complete frame for it in the SSRAM (as the
+  // direct configuration releases it), seen through a three-flop synchronizer like the model's
+  // start gate (models/pu/pu_start_gate.h).
+  wire [1:0]  cam_ready;
+  wire        pu_go;
+  sync_level #(.STAGES(3)) u_sync_go (.clk(clk_pu), .d(&cam_ready), .q(pu_go));
   wire        pu_busy, pu_done;
   wire [31:0] pu_frames, pu_stalls;
   pu_arch #(.ARCH(ARCH), .MAX_WIDTH(LINE_WIDTH)) u_pu (
-    .clk(clk_pu), .rst(~pu_rst_n), .start(~pu_busy),
+    .clk(clk_pu), .rst(~pu_rst_n), .start(~pu_busy & pu_go),
     .width(img_w), .height(img_h), .threshold(t_pu),
     .busy(pu_busy), .done(pu_done), .frame_count(pu_frames), .stall_count(pu_stalls),
     .l_empty(l_empty), .l_rinc(l_rinc), .l_rdata(l_rdata),
@@ -250,6 +261,8 @@ module de2_70_top #(
   wire        vga_rempty, vga_rinc;
   wire [1:0]  vga_mode;
   sync_level #(.W(2)) u_sync_mode (.clk(clk_vga), .d(iSW[17:16]), .q(vga_mode));
+  // vga_ctrl leaves reset in the vertical blanking (RESET_LINE 480): its first read, line 0
+  // pixel 0, is pixel-clock edge 36,000, as the platform's VGA model starts; the FIFO is full by then.
   memctrl_fifo #(.DSIZE(32), .ASIZE(FIFO_ASIZE)) u_fifo_r2 (
     .wclk(clk_mem), .wrst_n(mem_rst_n), .winc(rp_winc[2]), .wdata(rp_wdata), .wfull(rp_wfull[2]),
     .wlevel(rp_wlevel[2*LW +: LW]),
@@ -280,7 +293,7 @@ module de2_70_top #(
         .capture_start(cap_start[c]),
         .write_frames(st_frames[c*16 +: 16]), .read_frames(st_frames[(4 + c)*16 +: 16]),
         .can_capture(can_capture[c]), .write_base(cam_wbase[c]), .read_base(cam_rbase[c]),
-        .read_go(read_go[c]), .display_base(cam_dbase[c]));
+        .read_go(read_go[c]), .ready(cam_ready[c]), .display_base(cam_dbase[c]));
     end
   endgenerate
   // The PU writes frame n into disparity buffer n % 2; the VGA shows the newest complete one
@@ -334,6 +347,8 @@ module de2_70_top #(
   assign sim_sram_dq_o = dq_o;
   assign sim_sram_dq_oe = dq_oe;
   assign sim_disp_frames = disp_frames;
+  assign sim_pu_frames = pu_frames;
+  assign sim_pu_stalls = pu_stalls;
 `else
   assign SRAM_DQ = dq_oe ? dq_o : 32'bz;
 `endif

@@ -6,6 +6,9 @@
 //   - the PU's read port of this camera takes the oldest complete buffer (`read_base`) and may
 //     start its frame then (`read_go`, the controller's frame_go); the buffer is free again when
 //     the read port finishes the frame;
+//   - `ready`: a complete frame is there for the PU's next frame (combinational in the write port's
+//     frame count, so it rises at the controller edge that completes the frame: the model's
+//     completion time, which releases the PU);
 //   - `display_base` is the buffer with the newest complete frame (before any, a buffer not being
 //     written), what the VGA shows in the camera's display mode.
 `default_nettype none
@@ -24,6 +27,7 @@ module frame_bufs #(
   output wire [AW-1:0] write_base,
   output wire [AW-1:0] read_base,
   output wire          read_go,
+  output wire          ready,
   output wire [AW-1:0] display_base
 );
   localparam FREE = 2'd0, WRITING = 2'd1, COMPLETE = 2'd2, READING = 2'd3;
@@ -46,6 +50,7 @@ module frame_bufs #(
   // Combinational in the completion: the controller must not start the next read frame from the
   // buffer just released in the cycle its last word went out.
   assign read_go     = assigned & ~read_end;
+  assign ready       = assigned | any_done | written;
   assign display_base = (has1 && (!has0 || tag1 > tag0)) ? base1 :
                         has0 ? base0 : (st0 != WRITING ? base0 : base1);
 

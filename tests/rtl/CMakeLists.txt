@@ -109,3 +109,11 @@ stereovp_add_test(test_vga_rtl
 # name a port, no location twice), and each rule shown to catch a broken .qsf.
 add_test(NAME board_pins COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/board_pins_check.py --self-test ${PROJECT_SOURCE_DIR})
 set_tests_properties(board_pins PROPERTIES LABELS "rtl;board" TIMEOUT 120)
+
+# `stereovp run --board rtl`: the Verilated DE2-70 top against `stereovp match`, and its refusals.
+stereovp_add_test(top_board_rtl
+  SOURCES top_board_rtl_test.cpp
+  LIBS stereovp_golden
+  LABELS rtl board cli
+  TIMEOUT 1200)
+add_dependencies(top_board_rtl stereovp)
