@@ -12,6 +12,7 @@ set(FUZZ_SWEEP_SOURCES
   ${PROJECT_SOURCE_DIR}/platform/cmd_sweep_spec.cpp
   ${PROJECT_SOURCE_DIR}/platform/cmd_sweep_metrics.cpp
   ${PROJECT_SOURCE_DIR}/platform/cmd_contention.cpp
+  ${PROJECT_SOURCE_DIR}/platform/trace_options.cpp
   command_status.cpp)
 
 function(stereovp_add_fuzz_target name)
@@ -57,7 +58,7 @@ if(STEREOVP_FUZZ)
 endif()
 stereovp_add_fuzz_target(config LIBS stereovp_board_config)
 stereovp_add_fuzz_target(sweep_spec SOURCES ${FUZZ_SWEEP_SOURCES}
-  LIBS stereovp_board_config stereovp_traffic CLI11::CLI11 nlohmann_json::nlohmann_json)
+  LIBS stereovp_board stereovp_traffic CLI11::CLI11 nlohmann_json::nlohmann_json)
 stereovp_add_fuzz_target(image_source LIBS stereovp_camera)
 stereovp_add_fuzz_target(mmio LIBS stereovp_bus stereovp_irq stereovp_i2c_regs stereovp_systemc)
 stereovp_add_fuzz_target(d5m_i2c LIBS stereovp_i2c)
