@@ -27,7 +27,7 @@ std::vector<std::string> run_patterns() {
       "pu.per_frame.#.{cycles,frame,height,stall_cycles,start_us,threshold,torn_words,width}",
       "vga.{disparity_out_of_range,display_tears,first_underflow,last_underflow,frames_shown,frames_with_underflow,"
       "pngs_written,underflow_pixels,underflow_positions_dropped,underflows,words_read,words_requested}",
-      "memory.{buffer_words,bus_errors,controller_busy_fraction,controller_cycles,controller_decisions,"
+      "memory.{buffer_words,bus_errors,controller_busy_fraction,controller_cycles,controller_decisions,controller_engine,"
       "controller_waits,disparity_buffers,frame_bytes,layout,line_stride_words,policy,read_stop,sram_errors,"
       "timing_mismatches}",
       "image.{width,height}",
