@@ -57,8 +57,14 @@ if(STEREOVP_FUZZ)
   add_custom_target(fuzz_targets)
 endif()
 stereovp_add_fuzz_target(config LIBS stereovp_board_config)
-stereovp_add_fuzz_target(sweep_spec SOURCES ${FUZZ_SWEEP_SOURCES}
-  LIBS stereovp_board stereovp_traffic CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The sweep spec's checks reach cmd_contention.cpp, which now wires the board's trace: the target
+# links the whole board. Under clang + ASan that is the Verilated PU again (about 20 minutes cold on
+# two cores), so the libFuzzer build leaves it out for now; its corpus and regressions still replay
+# in every GCC build (fuzz_replay_sweep_spec, label fuzz). docs/testing.md.
+if(NOT STEREOVP_FUZZ)
+  stereovp_add_fuzz_target(sweep_spec SOURCES ${FUZZ_SWEEP_SOURCES}
+    LIBS stereovp_board stereovp_traffic CLI11::CLI11 nlohmann_json::nlohmann_json)
+endif()
 stereovp_add_fuzz_target(image_source LIBS stereovp_camera)
 stereovp_add_fuzz_target(mmio LIBS stereovp_bus stereovp_irq stereovp_i2c_regs stereovp_systemc)
 stereovp_add_fuzz_target(d5m_i2c LIBS stereovp_i2c)
