@@ -7,7 +7,6 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 
@@ -15,6 +14,8 @@
 
 #include "commands.h"
 #include "golden/errors.h"
+#include "golden/image_io.h"
+#include "golden/output_files.h"
 #include "trace/writers.h"
 #include "trace_options.h"
 
@@ -61,10 +62,7 @@ void add_summary(nlohmann::json& out, const mem::ContentionResult& r) {
 }
 
 void write_json(const std::string& path, const nlohmann::json& out) {
-  if (path.empty()) return;
-  std::ofstream f(path);
-  if (!f) throw InputError("cannot write " + path);
-  f << out.dump(2) << "\n";
+  if (!path.empty()) write_text_file(path, out.dump(2) + "\n");
 }
 
 void print_result(const mem::ContentionResult& r) {
@@ -129,6 +127,9 @@ void run(const ContentionOptions& o, const CLI::App& sub) {
   platform::TraceRequest trace = trace_request(o.trace, {{"command", "contention"}});
   if (trace.enabled() && (trace.options.groups & (trace::kMemctrl | trace::kFifos)) == 0)
     throw InputError("--trace-tracks: the contention study has only the memctrl and fifos groups");
+  if (!o.json.empty()) golden::check_writable(o.json);
+  // The trace and the JSON appear together when the study completes (golden/output_files.h).
+  OutputSet outputs;
   nlohmann::json out;
   int status = 0;
   if (o.find_min) {
@@ -141,6 +142,7 @@ void run(const ContentionOptions& o, const CLI::App& sub) {
       out["min_clock_mhz"] = nullptr;
       out["data_lost"] = true;  // every clock tried lost words
       write_json(o.json, out);
+      outputs.commit();
       command_status() = kExitWordsLost;
       return;
     }
@@ -168,6 +170,7 @@ void run(const ContentionOptions& o, const CLI::App& sub) {
   out["run"] = r.to_json();
   add_summary(out, r);
   write_json(o.json, out);
+  outputs.commit();
   if (!r.clean()) status = kExitWordsLost;
   command_status() = status;
 }

@@ -19,6 +19,7 @@
 #include "config.h"
 #include "firmware_loader.h"
 #include "golden/errors.h"
+#include "golden/output_files.h"
 
 namespace stereovp::cli {
 
@@ -178,13 +179,19 @@ int campaign_main(const FaultsOptions& o) {
   const fs::path out = o.out;
   std::error_code ec;
   if (fs::exists(out) && !fs::is_empty(out, ec)) throw InputError("'" + o.out + "' exists and is not empty");
+  // DIR was new or empty: a campaign that fails (the fault-free run, an error writing the reports)
+  // leaves it as it was. Interrupted or with failed runs, it completes and reports what ran.
+  OutputSet outputs(out, OutputSet::kFolderIsOwned);
   fs::create_directories(out / "runs", ec);
   if (!fs::is_directory(out / "runs")) throw InputError("cannot create output directory '" + o.out + "'");
   const unsigned workers = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   sweep::install_stop_handlers();
 
   std::vector<Job> base = {{"baseline", out / "baseline", run_argv(o, out / "baseline")}};
-  if (!run_jobs(base, 1, nullptr)) return kExitInterrupted;
+  if (!run_jobs(base, 1, nullptr)) {
+    outputs.commit();
+    return kExitInterrupted;
+  }
   const campaign::RunOutcome base_outcome = campaign::read_outcome(base[0].dir, base[0].status);
   if (base_outcome.stats.is_null() || (base[0].status != 0 && base[0].status != 4))
     throw InputError("the fault-free run failed (exit " + std::to_string(base[0].status) + "): see " +
@@ -220,6 +227,7 @@ int campaign_main(const FaultsOptions& o) {
     failed |= jobs[i].status > 5 || jobs[i].status == 2 || jobs[i].status == 3;
   }
   write_reports(out, rows, types);
+  outputs.commit();
   if (!complete) return kExitInterrupted;
   return failed ? kExitRunsFailed : 0;
 }

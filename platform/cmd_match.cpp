@@ -16,6 +16,7 @@
 #include "golden/evaluator.h"
 #include "golden/image_io.h"
 #include "golden/matcher.h"
+#include "golden/output_files.h"
 #include "pu/pu_rtl_direct.h"
 
 namespace stereovp::cli {
@@ -155,11 +156,14 @@ void add_match_command(CLI::App& app) {
     if (!o->display.empty()) golden::check_image_writable(o->display);
     if (!o->vcd_rtl.empty()) golden::check_writable(o->vcd_rtl);
 
+    // The disparity PNG, the display PNG and the waveform appear together when the match completes.
+    OutputSet outputs;
+    OutputFile vcd_rtl(o->vcd_rtl);
     cv::Mat disparity(left.size(), CV_8UC1);
     const auto t0 = std::chrono::steady_clock::now();
     std::optional<pu::RtlFrameResult> rtl;
     if (o->impl == "rtl") {
-      rtl = pu::run_frame(*o->arch, left, right, params.threshold, o->stall_seed, o->vcd_rtl);
+      rtl = pu::run_frame(*o->arch, left, right, params.threshold, o->stall_seed, vcd_rtl.temp());
       disparity = rtl->disparity;
     } else {
       golden::match(left.data, right.data, left.cols, left.rows, static_cast<std::ptrdiff_t>(left.step), params,
@@ -169,6 +173,8 @@ void add_match_command(CLI::App& app) {
 
     golden::write_image(o->out, disparity);
     if (!o->display.empty()) golden::write_image(o->display, display_image(disparity, params.range));
+    vcd_rtl.done();
+    outputs.commit();
     if (!o->json)
       std::printf("matched %dx%d, %s, T=%d: %s %.2f ms -> %s\n", left.cols, left.rows, label.c_str(),
                   params.threshold, o->impl.c_str(), ms, o->out.c_str());

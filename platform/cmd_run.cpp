@@ -19,6 +19,7 @@
 #include "golden/errors.h"
 #include "golden/image_io.h"
 #include "golden/image_writer.h"
+#include "golden/output_files.h"
 #include "rtl_waveform.h"
 #include "trace_options.h"
 
@@ -40,43 +41,6 @@ struct RunOptions {
   std::vector<std::string> sets;
   bool quiet = false;
   TraceCli trace;
-};
-
-void write_text(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream f(p);
-  f << text << "\n";
-  if (!f) throw InputError("cannot write '" + p.string() + "'");
-}
-
-// Creates the output directory and the missing folders above it; unless keep() is called, removes
-// those of them left empty (a run that failed on bad input before writing anything else).
-class CreatedDirectories {
- public:
-  explicit CreatedDirectories(const std::filesystem::path& dir) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::path p = fs::absolute(dir, ec).lexically_normal();
-    if (p.filename().empty()) p = p.parent_path();  // "out/"
-    for (; p.has_relative_path() && !fs::exists(p, ec); p = p.parent_path()) created_.push_back(p);  // innermost first
-    fs::create_directories(dir, ec);
-    if (!fs::is_directory(dir, ec)) {
-      remove_empty();
-      throw InputError("cannot create output directory '" + dir.string() + "'");
-    }
-  }
-  CreatedDirectories(const CreatedDirectories&) = delete;
-  CreatedDirectories& operator=(const CreatedDirectories&) = delete;
-  ~CreatedDirectories() { remove_empty(); }
-  void keep() { created_.clear(); }
-
- private:
-  void remove_empty() {
-    std::error_code ec;
-    for (const auto& p : created_)
-      if (std::filesystem::is_empty(p, ec)) std::filesystem::remove(p, ec);
-    created_.clear();
-  }
-  std::vector<std::filesystem::path> created_;
 };
 
 // The options, each showing the configuration key it sets and that key's built-in default.
@@ -194,17 +158,19 @@ void add_run_command(CLI::App& app) {
 
     namespace fs = std::filesystem;
     // What the board finds only once it is built (an image source that cannot be read, a sensor
-    // limit) is bad input too: the run then leaves no config.json and no folder it created.
-    CreatedDirectories out_dirs(o->out);
+    // limit, a screenshot that cannot be written, a bad later frame of a sequence) is bad input
+    // too: every file is staged until the run completes, so a failed run leaves none of its files
+    // and no folder it created (an existing folder keeps what it held).
+    OutputSet outputs(o->out);
     golden::check_writable((fs::path(o->out) / "config.json").string());
-    PartialOutput config_json((fs::path(o->out) / "config.json").string());
-    write_text(fs::path(o->out) / "config.json", cfg.dump(2));
+    write_text_file(fs::path(o->out) / "config.json", cfg.dump(2) + "\n");
 
     // The PNGs (VGA screenshots during the run, disparity maps after it) are encoded on a second
     // thread; all are on disk, or the first write error thrown, before stats.json is written.
     golden::ImageWriter png_writer;
     const golden::ScopedImageWriter install(png_writer);
-    PartialOutput vcd_rtl(board_cfg.waveform.rtl_path);
+    OutputFile vcd_rtl(board_cfg.waveform.rtl_path);
+    board_cfg.waveform.rtl_path = vcd_rtl.temp();
     const bool rtl = o->board == "rtl";
     // Each disparity map goes to the writer as soon as it is read back (a long run keeps none).
     const auto write_disparity = [&](std::size_t n, cv::Mat frame) {
@@ -213,12 +179,11 @@ void add_run_command(CLI::App& app) {
     const std::string vga_pngs = (fs::path(o->out) / "vga_%04d.png").string();
     platform::BoardResult r = rtl ? platform::run_board_rtl(board_cfg, vga_pngs, /*progress=*/!o->quiet)
                                   : platform::run_board(board_cfg, vga_pngs, /*progress=*/true, trace, write_disparity);
-    vcd_rtl.keep();
+    vcd_rtl.done();
     submit_disparity(o->out, r.disparity, png_writer);  // the RTL board's maps (the TLM board's went to the sink)
     png_writer.flush();
-    write_text(fs::path(o->out) / "stats.json", r.stats.dump(2));
-    config_json.keep();
-    out_dirs.keep();
+    write_text_file(fs::path(o->out) / "stats.json", r.stats.dump(2) + "\n");
+    outputs.commit();
     if (!o->quiet) (rtl ? print_rtl_summary : print_summary)(r.stats, r.data_lost, o->out);
     for (const auto& l : r.losses) std::fprintf(stderr, "stereovp: lost: %s\n", l.c_str());
     if (r.data_lost) command_status() = kExitDataLost;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "commands.h"
+#include "golden/output_files.h"
 #include "golden/scene.h"
 
 namespace stereovp::cli {
@@ -23,7 +24,9 @@ void add_scene_command(CLI::App& app) {
   cmd->footer("Example:\n  stereovp scene --out out/scene --seed 7 --width 320 --height 240 --range 32");
   cmd->callback([opt] {
     const golden::Scene s = golden::make_scene(opt->scene);
+    OutputSet outputs(opt->out);  // the six files appear together, or none of them
     golden::write_scene(s, opt->out);
+    outputs.commit();
     std::printf("scene %dx%d seed %llu: %d objects, disparities up to %d, gt_scale %d -> %s\n", s.params.width,
                 s.params.height, static_cast<unsigned long long>(s.params.seed), s.objects, s.max_disparity,
                 s.gt_scale, opt->out.c_str());

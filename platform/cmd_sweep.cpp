@@ -11,6 +11,7 @@
 #include "cmd_sweep.h"
 #include "commands.h"
 #include "golden/errors.h"
+#include "golden/output_files.h"
 
 namespace stereovp::cli {
 
@@ -56,10 +57,14 @@ void prepare_dir(const Spec& spec, const std::vector<Point>& points, const Sweep
   if (o.task >= 0) throw InputError("--task: '" + o.out + "' holds no sweep");
   std::error_code ec;
   if (fs::exists(out) && !fs::is_empty(out, ec)) throw InputError("'" + o.out + "' exists and is not a sweep folder");
+  // The layout appears whole or not at all; from then on DIR is the sweep's state (--resume), each
+  // point's status written atomically when the point finishes.
+  OutputSet layout(out, OutputSet::kFolderIsOwned);
   fs::create_directories(out / "points", ec);
   if (!fs::is_directory(out / "points")) throw InputError("cannot create output directory '" + o.out + "'");
   sweep::write_atomically(out / "points.csv", points_csv(spec, points));
   sweep::write_atomically(spec_copy, spec.document.dump(2) + "\n");  // last: it marks DIR as a sweep
+  layout.commit();
 }
 
 std::string command_line(const Spec& spec, const Point& p, const fs::path& out) {

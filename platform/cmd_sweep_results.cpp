@@ -1,12 +1,11 @@
 // A sweep's state on disk: DIR/points/<id>/status.json per finished point (written atomically:
 // a point is done exactly when its status exists), and DIR/results.csv collected from them.
-#include <unistd.h>
-
 #include <fstream>
 #include <sstream>
 
 #include "cmd_sweep.h"
 #include "golden/errors.h"
+#include "golden/output_files.h"
 
 namespace stereovp::sweep {
 
@@ -24,17 +23,8 @@ std::string read_text(const fs::path& path) {
 }
 
 void write_atomically(const fs::path& path, const std::string& text) {
-  // Temp file in the same folder, then rename: readers see the old file or the whole new one.
-  const fs::path tmp = path.string() + ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream f(tmp);
-    f << text;
-    f.flush();
-    if (!f) throw InputError("cannot write '" + tmp.string() + "'");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw InputError("cannot write '" + path.string() + "': " + ec.message());
+  // Readers see the old file or the whole new one (golden/output_files.h).
+  write_text_file(path, text);
 }
 
 void write_status(const fs::path& out, const Point& p, const PointStatus& s) {

@@ -1,8 +1,5 @@
 #include "rtl_waveform.h"
 
-#include <filesystem>
-#include <system_error>
-
 #include "golden/errors.h"
 #include "golden/image_io.h"
 
@@ -27,11 +24,6 @@ platform::BoardConfig::Waveform resolve_waveform(const std::string& vcd_rtl, con
   w.from = window.t0;
   w.to = window.t1;
   return w;
-}
-
-PartialOutput::~PartialOutput() {
-  std::error_code ec;
-  if (!path_.empty()) std::filesystem::remove(path_, ec);
 }
 
 }  // namespace stereovp::cli

@@ -3,7 +3,6 @@
 // (docs/rtl.md, "RTL waveform"), dumped over the trace's window (--trace-window T0:T1,
 // trace_options.h) like the board-level files.
 #include <string>
-#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -19,19 +18,5 @@ void add_waveform_options(CLI::App& cmd, std::string& vcd_rtl);
 // created); the window is the trace's.
 platform::BoardConfig::Waveform resolve_waveform(const std::string& vcd_rtl, const platform::BoardConfig& cfg,
                                                  const trace::Window& window);
-
-// Removes a file written during a run unless the run completed (keep()): a run that fails on
-// bad input leaves no partial waveform behind.
-class PartialOutput {
- public:
-  explicit PartialOutput(std::string path) : path_(std::move(path)) {}
-  PartialOutput(const PartialOutput&) = delete;
-  PartialOutput& operator=(const PartialOutput&) = delete;
-  ~PartialOutput();
-  void keep() { path_.clear(); }
-
- private:
-  std::string path_;
-};
 
 }  // namespace stereovp::cli

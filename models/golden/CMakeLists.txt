@@ -1,3 +1,8 @@
+# How every output file appears (temporary name + rename, staged per command): no SystemC, no OpenCV.
+add_library(stereovp_outputs STATIC output_files.cpp)
+target_include_directories(stereovp_outputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_options(stereovp_outputs PRIVATE ${STEREOVP_WARNINGS})
+
 # The golden reference (no SystemC): matcher, camera gray, evaluator, synthetic scene, image I/O.
 add_library(stereovp_golden STATIC
   arch.cpp
@@ -16,7 +21,7 @@ add_library(stereovp_golden STATIC
   stream_kernel_avx512.cpp
 )
 target_include_directories(stereovp_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(stereovp_golden PUBLIC ${OpenCV_LIBS} Threads::Threads)
+target_link_libraries(stereovp_golden PUBLIC stereovp_outputs ${OpenCV_LIBS} Threads::Threads)
 target_include_directories(stereovp_golden SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(stereovp_golden PRIVATE ${STEREOVP_WARNINGS})
 # One copy of the inner loops per instruction set (sad_kernel.inc for SadMatcher, stream_kernel.inc

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "errors.h"
+#include "output_files.h"
 
 namespace stereovp::golden {
 
@@ -85,13 +86,11 @@ void write_image(const std::string& path, const cv::Mat& image) {
 
 namespace {
 
-// Writes the file under a temporary name (keeping the extension, so that OpenCV picks the
-// encoder; the dot-prefixed name marks it as partial) and renames it: no partial file is left.
+// Writes the file under a temporary name (output_files.h: the extension kept, so that OpenCV picks
+// the encoder) and puts it in place: no partial file is left.
 template <typename Write>
 void write_via_temporary(const std::string& path, Write write) {
-  const fs::path p(path);
-  const fs::path tmp = (p.has_parent_path() ? p.parent_path() : fs::path(".")) /
-                       ("." + p.stem().string() + ".partial" + p.extension().string());
+  const fs::path tmp = temporary_name(path);
   bool ok = false;
   try {
     ok = write(tmp);
@@ -100,16 +99,12 @@ void write_via_temporary(const std::string& path, Write write) {
     fs::remove(tmp, ec);
     throw InputError("cannot write '" + path + "': " + e.err);
   }
-  std::error_code ec;
   if (!ok) {
+    std::error_code ec;
     fs::remove(tmp, ec);
     throw InputError("cannot write '" + path + "' (unsupported extension or unwritable)");
   }
-  fs::rename(tmp, p, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError("cannot write '" + path + "': " + ec.message());
-  }
+  put_in_place(tmp, path);
 }
 
 }  // namespace

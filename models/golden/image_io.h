@@ -1,7 +1,7 @@
 #pragma once
 // Image files in and out through OpenCV, with the error handling the CLI promises: a missing,
 // unreadable or corrupt input is an InputError naming the file; outputs are written to a
-// temporary name and renamed, so a failed write leaves no partial file.
+// temporary name and put in place (output_files.h), so a failed write leaves no partial file.
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "errors.h"
 #include "image_io.h"
+#include "output_files.h"
 
 namespace stereovp::golden {
 
@@ -226,12 +227,12 @@ void write_scene(const Scene& scene, const std::string& dir) {
   write_image((d / "gt.png").string(), scene.gt);
   write_image((d / "nonocc.png").string(), scene.nonocc);
   write_image((d / "disc.png").string(), scene.disc);
-  std::ofstream meta(d / "meta.txt");
+  std::ostringstream meta;
   meta << "width=" << scene.params.width << "\nheight=" << scene.params.height << "\ngt_scale=" << scene.gt_scale
        << "\ngt_max_disparity=" << scene.max_disparity << "\nrecommended_disparity_range=" << scene.params.range
        << "\nmasks=generated (nonocc, disc)\nseed=" << scene.params.seed << "\nobjects=" << scene.objects
        << "\nsource=stereovp built-in synthetic scene\n";
-  if (!meta) throw InputError("cannot write '" + (d / "meta.txt").string() + "'");
+  write_text_file(d / "meta.txt", meta.str());
 }
 
 }  // namespace stereovp::golden

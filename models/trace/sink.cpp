@@ -1,6 +1,5 @@
 #include "trace/sink.h"
 
-#include <unistd.h>
 #include <zlib.h>
 
 #include <charconv>
@@ -8,6 +7,7 @@
 #include <filesystem>
 
 #include "golden/errors.h"
+#include "golden/output_files.h"
 
 namespace stereovp::trace {
 
@@ -26,8 +26,7 @@ void append_uint(std::string& s, unsigned long long v) {
 }
 
 Sink::Sink(const std::string& path) : path_(path) {
-  const fs::path p(path);
-  tmp_ = (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
+  tmp_ = temporary_name(path).string();
   if (ends_with(path, ".gz")) {
     gz_ = gzopen(tmp_.c_str(), "wb1");  // level 1: several times faster than 6, files ~25 % larger
     if (!gz_) throw InputError("cannot write '" + path + "'");
@@ -62,13 +61,13 @@ void Sink::commit() {
   else ok = std::fclose(file_) == 0;
   gz_ = nullptr;
   file_ = nullptr;
-  std::error_code ec;
-  if (ok) fs::rename(tmp_, path_, ec);
-  if (!ok || ec) {
+  if (!ok) {
+    std::error_code ec;
     fs::remove(tmp_, ec);
     throw InputError("cannot write '" + path_ + "'");
   }
   committed_ = true;
+  put_in_place(tmp_, path_);
 }
 
 }  // namespace stereovp::trace

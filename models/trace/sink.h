@@ -1,7 +1,7 @@
 #pragma once
 // A buffered output file for the writers: plain, or gzip through zlib when the name ends in
-// ".gz"; written under a temporary name beside the target and renamed by commit(), so a failed or
-// abandoned write leaves nothing behind.
+// ".gz"; written under a temporary name beside the target and put in place by commit()
+// (golden/output_files.h), so a failed or abandoned write leaves nothing behind.
 #include <cstdio>
 #include <string>
 
@@ -18,7 +18,7 @@ class Sink {
   void maybe_flush() {
     if (buf_.size() >= kFlushBytes) flush();
   }
-  void commit();  // flush, close and rename onto the target (InputError on a write error)
+  void commit();  // flush, close and put in place as the target (InputError on a write error)
 
  private:
   static constexpr std::size_t kFlushBytes = 1u << 20;

@@ -4,3 +4,4 @@ stereovp_add_test(test_golden_evaluator SOURCES test_evaluator.cpp LIBS stereovp
 stereovp_add_test(test_golden_scene SOURCES test_scene.cpp LIBS stereovp_golden LABELS golden)
 stereovp_add_test(test_golden_camera_gray SOURCES test_camera_gray.cpp LIBS stereovp_golden LABELS golden)
 stereovp_add_test(test_golden_image_writer SOURCES test_image_writer.cpp LIBS stereovp_golden LABELS golden)
+stereovp_add_test(test_golden_output_files SOURCES test_output_files.cpp LIBS stereovp_golden LABELS golden)
