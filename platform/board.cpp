@@ -134,15 +134,20 @@ class Observers {
   // A malformed camera frame is lost data only where the PU reads it (a firmware may drop it):
   // the words' shadow tags name the camera frame.
   void note_malformed(int c, uint32_t addr) {
-    const std::vector<uint64_t>& bad = board_.camera(c).malformed_frames();
-    if (bad.empty() || addr >= mem::SramArray::kWords) return;
+    if (board_.camera(c).malformed_frames().empty() || addr >= mem::SramArray::kWords) return;
     const mem::SramTag tag = board_.sram().array().tag(addr);
-    if (tag.port == port::kCam[c] && std::binary_search(bad.begin(), bad.end(), uint64_t(tag.frame)))
-      malformed_read_[size_t(c)].insert(tag.frame);
+    if (malformed_frame_of(c, tag)) malformed_read_[size_t(c)].insert(tag.frame);
+  }
+  // Whether the word was written by camera c in a frame that ended malformed.
+  bool malformed_frame_of(int c, const mem::SramTag& tag) const {
+    if (tag.port != port::kCam[c]) return false;
+    const std::vector<uint64_t>& bad = board_.camera(c).malformed_frames();
+    return !bad.empty() && std::binary_search(bad.begin(), bad.end(), uint64_t(tag.frame));
   }
   // A display frame is torn when it shows words of two different frames of the buffer's writer,
   // or, inside the image area, written words beside never-written ones: a buffer being written
-  // for the first time. The padding around a narrower image is never written and does not count.
+  // for the first time; or words of a malformed camera frame (vga.display left/right). The
+  // padding around a narrower image is never written and does not count.
   // The VGA port reads its frames in screen order, 160 words a line.
   void watch_display(mem::PortHooks& h) {
     h.base_of_frame = [this, base = std::move(h.base_of_frame)](uint32_t n) {
@@ -162,8 +167,9 @@ class Observers {
         shown_.written |= in_image;
         if (shown_.tag == ~0ull) shown_.tag = tag.frame;
         else shown_.mixed |= tag.frame != shown_.tag;
+        shown_.malformed |= malformed_frame_of(0, tag) || malformed_frame_of(1, tag);
       }
-      if (!shown_.torn && (shown_.mixed || (shown_.written && shown_.unwritten))) {
+      if (!shown_.torn && (shown_.mixed || shown_.malformed || (shown_.written && shown_.unwritten))) {
         shown_.torn = true;
         ++display_tears_;
       }
@@ -215,7 +221,7 @@ class Observers {
   std::exception_ptr sink_error_;
   struct ShownFrame {  // the display frame the VGA port is reading
     uint64_t words = 0, tag = ~0ull;
-    bool written = false, unwritten = false, mixed = false, torn = false;
+    bool written = false, unwritten = false, mixed = false, malformed = false, torn = false;
   };
   uint64_t display_tears_ = 0;
   ShownFrame shown_;

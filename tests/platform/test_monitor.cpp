@@ -2,6 +2,7 @@
 // shows a partly written disparity frame unless a display tear is counted. With two disparity
 // buffers the VGA shows the newest complete one, and before there is one a buffer the PU is not
 // writing (power-up black); with one buffer it must show the frame being written, and counts it.
+// A malformed camera frame shown (vga.display left/right) is counted too.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -119,4 +120,29 @@ TEST(Monitor, SingleLayoutCountsTheFirstFrameBeingWritten) {
   fs::remove_all(out);
 }
 
+// vga.display=left: the monitor shows the left camera's newest complete buffer. A camera frame
+// that ended malformed (a dropped line) and is shown is a display tear, as a partly written
+// disparity frame is: reported, not loss (the PU's reads of it are the loss, exit 4). 160x120:
+// camera frame 1 is complete (13.9 ms) and frame 2 not when monitor frame 1 starts (18.1 ms).
+TEST(Monitor, AMalformedCameraFrameShownIsADisplayTear) {
+  const fs::path out = scratch("malformed");
+  const std::string board = " run --quiet --frames 4 --set vga.display=left --set input.scene_width=160 "
+                            "--set input.scene_height=120 --out ";
+  auto r = run_command(bin() + board + (out / "clean").string(), out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(load_json(out / "clean" / "stats.json")["vga"]["display_tears"].get<int>(), 0);
+  r = run_command(bin() + board + (out / "fault").string() +
+                      R"( --set 'faults.list=[{"type":"camera_drop_line","camera":"left","frame":1,"line":3}]')",
+                  out);
+  ASSERT_EQ(r.status, 4) << r.err;  // the PU read it too
+  const json s = load_json(out / "fault" / "stats.json");
+  ASSERT_EQ(s["cameras"]["left"]["frames_malformed"].get<int>(), 1);
+  EXPECT_EQ(s["vga"]["display_tears"].get<int>(), 1);
+  for (const auto& l : s["losses"]) EXPECT_EQ(l.get<std::string>().find("tear"), std::string::npos) << l;
+  // Monitor frame 1 shows it: gray line 3, never delivered, is black (the interface's zero fill).
+  const cv::Size image(160, 120);
+  EXPECT_EQ(cv::countNonZero(image_area(out / "fault" / "vga_0001.png", image).row(3)), 0);
+  EXPECT_GT(cv::countNonZero(image_area(out / "clean" / "vga_0001.png", image).row(3)), 0);
+  fs::remove_all(out);
+}
 }  // namespace
