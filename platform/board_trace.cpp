@@ -30,10 +30,9 @@ class CameraTrace final : public trace::CameraProbe {
     trace::Signal& fval = rec_.signal("cameras", scope_ + "_fval");
     trace::Signal& lval = rec_.signal("cameras", scope_ + "_lval");
     fval.set(f.start_ps, 1);
-    const timing::Clock clk{f.pixclk_hz, f.pixclk_phase_ps};
-    for (int r = 0; r < f.rows; ++r) {
+    for (int r = 0; r < f.rows; ++r) {  // at the edges the camera used (a jittered PIXCLK's too)
       const std::uint64_t e = f.first_edge + std::uint64_t(r) * f.row_pixclks;
-      const ps_t t0 = clk.edge(e), t1 = clk.edge(e + f.width_pixclks);
+      const ps_t t0 = f.pixclk.edge(e), t1 = f.pixclk.edge(e + f.width_pixclks);
       lval.set(t0, 1);
       lval.set(t1, 0);
       if (rec_.options().lines)

@@ -100,7 +100,7 @@ void CameraModule::run_body() {
     if (observer_) observer_(frame, clk_.edge(start), clk_.edge(start + uint64_t(g.height) * g.row_pixclks));
     if (probe_)
       probe_->frame({frame, clk_.edge(start), clk_.edge(start + uint64_t(g.height) * g.row_pixclks), "undecided", start,
-                     g.row_pixclks, uint64_t(g.width), g.height, clk_.hz, clk_.phase_ps});
+                     g.row_pixclks, uint64_t(g.width), g.height, clk_});
     const int lines = g.height / 2;
     // No word of a frame comes before its first B/G2 row: the FIFO may look that far already.
     const uint64_t first_word = CameraInterface::word_edge(start + g.row_pixclks, 0, g.width / 2);

@@ -57,8 +57,7 @@ struct CameraFrame {
   const char* outcome = "undecided";  // then: captured | dropped | skipped | bad_config
   std::uint64_t first_edge = 0, row_pixclks = 0, width_pixclks = 0;
   int rows = 0;
-  std::uint64_t pixclk_hz = 0;
-  ps_t pixclk_phase_ps = 0;
+  timing::Clock pixclk;  // the camera's own, as it ran: drift in hz, jitter in its edges
 };
 
 class CameraProbe {

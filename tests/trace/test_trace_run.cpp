@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 
 #include "json_file.h"
 #include "run_command.h"
 #include "shared_data.h"
+#include "time/time.h"
 #include "trace_file.h"
 
 namespace fs = std::filesystem;
@@ -19,11 +21,13 @@ using stereovp::testing::load_json;
 using stereovp::testing::load_trace;
 using stereovp::testing::run_command;
 using stereovp::testing::us;
+using stereovp::timing::ps_t;
 
 namespace {
 
 fs::path scratch(const std::string& name) { return stereovp::testing::scratch_dir("stereovp_trace", name); }
 std::string bin() { return stereovp::testing::stereovp_binary().string(); }
+ps_t to_ps(const json& v) { return ps_t(std::llround(us(v) * 1e6)); }
 
 struct Traced {
   json stats, trace;
@@ -147,6 +151,40 @@ TEST(TraceRun, FaultsAreInstantsOnTheFaultsTrack) {
   const Traced c = run(clean, "--frames 1 --set input.scene_width=160 --set input.scene_height=120");
   EXPECT_EQ(process_pid(c.trace, "faults"), -1);
   fs::remove_all(clean);
+}
+
+// With camera_pixclk_jitter the camera runs on its jittered PIXCLK: each LVAL slice starts and
+// ends at the jittered edge the camera used (timing::Clock's draw for that edge), not the nominal one.
+TEST(TraceRun, CameraLinesAreAtTheEdgesTheCameraUsed) {
+  const fs::path d = scratch("jitter");
+  const std::string board =
+      "--frames 1 --set input.scene_width=160 --set input.scene_height=120 --trace-tracks cameras --trace-detail lines";
+  fs::create_directories(d / "clean");
+  fs::create_directories(d / "jittered");
+  const Traced clean = run(d / "clean", board);
+  const Traced jittered =
+      run(d / "jittered", board + R"( --set 'faults.list=[{"type":"camera_pixclk_jitter","camera":"left","jitter_ps":2000,"seed":7}]')");
+  const auto line_edges = [](const json& t) {
+    std::vector<std::pair<ps_t, ps_t>> v;
+    for (const json& e : events(t, "X", 3, "camera_line"))
+      if (e["tid"] == 0) v.emplace_back(to_ps(e["ts"]), to_ps(e["ts"]) + to_ps(e["dur"]));
+    return v;
+  };
+  const auto nominal = line_edges(clean.trace), actual = line_edges(jittered.trace);
+  ASSERT_FALSE(nominal.empty());
+  ASSERT_EQ(actual.size(), nominal.size());
+  const stereovp::timing::Clock ideal{96000000}, used{96000000, 0, 2000, 7};
+  int moved = 0;
+  for (std::size_t i = 0; i < nominal.size(); ++i) {
+    for (const auto& [n, a] : {std::pair{nominal[i].first, actual[i].first}, std::pair{nominal[i].second, actual[i].second}}) {
+      const std::uint64_t k = ideal.at_or_after(n);
+      ASSERT_EQ(ideal.edge(k), n) << "line " << i << ": not on a nominal PIXCLK edge";
+      EXPECT_EQ(a, used.edge(k)) << "line " << i;
+      moved += a != n;
+    }
+  }
+  EXPECT_GT(moved, int(nominal.size()));  // nearly every edge moved
+  fs::remove_all(d);
 }
 
 TEST(TraceRun, LossyRunShowsItsFirstLossAtFirstUs) {
