@@ -8,7 +8,7 @@ namespace stereovp::regmap {
 
 inline constexpr std::uint32_t kMmioBase = 0x80000000u;  // bare-metal address of the window
 inline constexpr std::uint32_t kBlockSize = 0x1000u;
-inline constexpr std::uint32_t kVersion = 0x00010000u;
+inline constexpr std::uint32_t kVersion = 0x00010001u;
 
 inline constexpr FieldDesc kFields_board_VERSION[] = {
     {"MINOR", 0, 16, ""},
@@ -27,7 +27,7 @@ inline constexpr FieldDesc kFields_board_SCENE_SIZE[] = {
 };
 inline constexpr RegisterDesc kRegs_board[] = {
     {"ID", 0x000u, 0x53565031u, 0xFFFFFFFFu, Access::kReadOnly, false, nullptr, 0, "Reads \"SVP1\"."},
-    {"VERSION", 0x004u, 0x00010000u, 0xFFFFFFFFu, Access::kReadOnly, false, kFields_board_VERSION, 2, "Register-map version (major 31:16, minor 15:0)."},
+    {"VERSION", 0x004u, 0x00010001u, 0xFFFFFFFFu, Access::kReadOnly, false, kFields_board_VERSION, 2, "Register-map version (major 31:16, minor 15:0)."},
     {"SWITCHES", 0x008u, 0x00000000u, 0x000200FFu, Access::kReadOnly, false, kFields_board_SWITCHES, 2, "SW[17:0]; set by the configuration key board.switches (the thesis set T from the switches)."},
     {"LEDS", 0x00Cu, 0x00000000u, 0x0003FFFFu, Access::kReadWrite, false, kFields_board_LEDS, 1, "LEDR[17:0]; the value is reported in stats.json."},
     {"SCENE_SIZE", 0x010u, 0x00000000u, 0xFFFFFFFFu, Access::kReadOnly, false, kFields_board_SCENE_SIZE, 2, "Size of the images the camera sources deliver (fixed by the board build)."},

@@ -4,7 +4,7 @@
   <ipxact:vendor>stereovp</ipxact:vendor>
   <ipxact:library>stereovp</ipxact:library>
   <ipxact:name>stereovp</ipxact:name>
-  <ipxact:version>1.0</ipxact:version>
+  <ipxact:version>1.1</ipxact:version>
   <ipxact:memoryMaps>
     <ipxact:memoryMap>
       <ipxact:name>stereovp</ipxact:name>
@@ -42,7 +42,7 @@
             <ipxact:bitOffset>0</ipxact:bitOffset>
             <ipxact:resets>
               <ipxact:reset>
-                <ipxact:value>'h0</ipxact:value>
+                <ipxact:value>'h1</ipxact:value>
               </ipxact:reset>
             </ipxact:resets>
             <ipxact:bitWidth>16</ipxact:bitWidth>

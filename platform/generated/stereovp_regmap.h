@@ -20,7 +20,7 @@ extern "C" {
 #define BOARD__VERSION__MINOR_bm 0xffff
 #define BOARD__VERSION__MINOR_bp 0
 #define BOARD__VERSION__MINOR_bw 16
-#define BOARD__VERSION__MINOR_reset 0x0
+#define BOARD__VERSION__MINOR_reset 0x1
 #define BOARD__VERSION__MAJOR_bm 0xffff0000
 #define BOARD__VERSION__MAJOR_bp 16
 #define BOARD__VERSION__MAJOR_bw 16

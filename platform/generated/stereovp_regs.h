@@ -10,7 +10,7 @@
 #include "stereovp_regmap.h"
 
 #define SVP_MMIO_BASE 0x80000000u /* bare-metal address of the MMIO window */
-#define SVP_REGMAP_VERSION 0x00010000u
+#define SVP_REGMAP_VERSION 0x00010001u
 
 /* Block bases (bus addresses inside the window). */
 #define SVP_BOARD_BASE ((uint32_t)offsetof(stereovp_t, board))
