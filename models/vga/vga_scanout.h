@@ -141,7 +141,8 @@ class VgaScanout : public mem::SideSchedule {
 
   // Run-time display control (the VGA registers): mode, false colour and the video enable
   // (disabled: the monitor shows black, the scan-out still reads). The selector, if set, is asked
-  // once per completed frame before its image is rendered.
+  // once per completed frame before its image is rendered, for the setting at the frame's first
+  // pixel (VgaRegs; the RTL samples there too: docs/vga.md, "When a display setting takes effect").
   struct FrameDisplay {
     DisplayMode mode;
     bool false_colour, enable;

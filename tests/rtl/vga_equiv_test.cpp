@@ -4,6 +4,10 @@
 // a frame boundary -- must give identical FIFO read edges (accepted or refused, word read), and
 // the DAC must show, pixel for pixel, the monitor image the model renders: disparity scaling,
 // gray modes, video disabled, underflowed words magenta. Syncs and blanking against VgaTiming.
+// The display setting is written at a random instant of the frame before the one it is for, as a
+// firmware writes the VGA block's DISPLAY: both sides must take it at that frame's first pixel
+// (the RTL samples mode and video_en there; the model's selector reads the register history at
+// that instant, VgaRegs' rule), so neither the frame being scanned nor the next one mixes settings.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -15,6 +19,7 @@
 
 #include "Vvga_tb_a5_d64.h"
 #include "Vvga_tb_a3_d32.h"
+#include "bus/history.h"
 #include "fifo/async_fifo.h"
 #include "verilated.h"
 #include "vga/vga_scanout.h"
@@ -83,12 +88,21 @@ uint8_t mode_pin(vga::DisplayMode m) {
   return m == vga::DisplayMode::kDisparity ? 0 : m == vga::DisplayMode::kLeft ? 1 : 2;
 }
 
+// The display settings, show[i] written at the instant of the register history's i-th write.
+struct DisplayWrites {
+  std::vector<FrameDisplay> show;
+  bus::History reg;  // the index of the setting in force
+  const FrameDisplay& at(ps_t t) const { return show[reg.at(t)]; }
+};
+
 // The model side: the scan-out (every frame captured, the display per frame) reading the FIFO model.
 struct ModelSide {
-  ModelSide(const Case& c, const vga::TimingConfig& tc, const mem::Clock& wclk, const std::vector<FrameDisplay>& show)
+  ModelSide(const Case& c, const vga::TimingConfig& tc, const mem::Clock& wclk, const DisplayWrites& display)
       : scanout(scanout_config(c, tc)), rec(scanout), fifo(fifo_config(c, wclk, scanout.timing().clock())) {
-    scanout.set_display_selector([show](uint64_t f) {
-      return vga::VgaScanout::FrameDisplay{show[size_t(f)].mode, false, show[size_t(f)].enable};
+    // Asked once a frame is complete, for the setting at its first pixel (models/vga/vga_regs.cpp).
+    scanout.set_display_selector([&display, timing = scanout.timing()](uint64_t f) {
+      const FrameDisplay& d = display.at(timing.time(f, 0, 0));
+      return vga::VgaScanout::FrameDisplay{d.mode, false, d.enable};
     });
     scanout.declare_all();
     fifo.attach(mem::AsyncFifo::kRead, &rec);
@@ -165,7 +179,7 @@ void reset(Top& top) {
 // ends there; the RTL would go on reading).
 template <class Top>
 void simulate(const Case& c, std::mt19937_64& rng, const vga::TimingConfig& tc, const mem::Clock& wclk,
-              const std::vector<FrameDisplay>& show, mem::AsyncFifo& model, RtlRun& run) {
+              const DisplayWrites& display, mem::AsyncFifo& model, RtlRun& run) {
   const VgaTiming timing(tc);
   const mem::Clock& rclk = timing.clock();
   const uint64_t start = tc.start_edge, nr = start + VgaTiming::kFrameClocks * kFrames;
@@ -188,9 +202,10 @@ void simulate(const Case& c, std::mt19937_64& rng, const vga::TimingConfig& tc, 
     const vga::PixelPos pos = kr >= start ? timing.position(kr)
                                           : vga::PixelPos{0, unsigned(c.reset_line + kr / VgaTiming::kHTotal),
                                                           unsigned(kr % VgaTiming::kHTotal)};
-    // The display setting of the frame: the RTL samples it at the frame's first pixel.
-    top->mode = mode_pin(show[size_t(pos.frame)].mode);
-    top->video_en = show[size_t(pos.frame)].enable;
+    // The display register's value now; the RTL samples it at each frame's first pixel.
+    const FrameDisplay& now = display.at(t);
+    top->mode = mode_pin(now.mode);
+    top->video_en = now.enable;
     top->winc = wi;
     top->wdata = wd;
     top->eval();
@@ -206,7 +221,7 @@ void simulate(const Case& c, std::mt19937_64& rng, const vga::TimingConfig& tc, 
     top->eval();
     if (re) {
       if (kr >= start) {
-        ASSERT_EQ(top->frame_mode, mode_pin(show[size_t(pos.frame)].mode)) << "frame_mode at edge " << kr;
+        ASSERT_EQ(top->frame_mode, mode_pin(display.show[size_t(pos.frame)].mode)) << "frame_mode at edge " << kr;
       }
       take_pixel(*top, pos, kr, run);
       if (::testing::Test::HasFatalFailure()) return;
@@ -256,14 +271,20 @@ void run_case(const Case& c) {
   // The model's first frame starts where the RTL's scan reaches line 0 after reset.
   const uint64_t start_edge = uint64_t((VgaTiming::kVTotal - c.reset_line) % VgaTiming::kVTotal) * VgaTiming::kHTotal;
   const vga::TimingConfig tc = VgaTiming::config_mhz(c.rmhz, rng() % 100000, start_edge);
-  // Per frame display setting; the model asks at each frame's end, the RTL samples at its start.
+  // Per frame display setting: frame f's written at a random instant of frame f - 1 (lines 1..519,
+  // 1 ps after a pixel-clock edge), its own random stream so the writer's pattern stays the same.
   const vga::DisplayMode modes[] = {vga::DisplayMode::kDisparity, vga::DisplayMode::kLeft,
                                     vga::DisplayMode::kRight};
-  std::vector<FrameDisplay> show{{vga::DisplayMode::kDisparity, true}};
-  for (unsigned f = 1; f < kFrames; ++f) show.push_back({modes[(c.seed + f) % 3], f != 1 || c.seed % 2 == 0});
-  ModelSide model(c, tc, wclk, show);
+  DisplayWrites display{{{vga::DisplayMode::kDisparity, true}}, bus::History(0)};
+  std::mt19937_64 when(c.seed + 1000);
+  const VgaTiming timing(tc);
+  for (unsigned f = 1; f < kFrames; ++f) {
+    display.show.push_back({modes[(c.seed + f) % 3], f != 1 || c.seed % 2 == 0});
+    display.reg.write(timing.time(f - 1, 1 + unsigned(when() % 519), unsigned(when() % VgaTiming::kHTotal)) + 1, f);
+  }
+  ModelSide model(c, tc, wclk, display);
   RtlRun run;
-  simulate<Top>(c, rng, tc, wclk, show, model.fifo, run);
+  simulate<Top>(c, rng, tc, wclk, display, model.fifo, run);
   if (::testing::Test::HasFatalFailure()) return;
   compare(model, run);
 }
