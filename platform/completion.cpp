@@ -1,13 +1,12 @@
 #include "completion.h"
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <vector>
 
 #include "commands.h"
-#include "golden/errors.h"
+#include "golden/output_files.h"
 
 namespace stereovp::cli {
 
@@ -112,9 +111,7 @@ void add_completion_command(CLI::App& app) {
       std::fputs(script.c_str(), stdout);
       return;
     }
-    std::ofstream f(*out);
-    f << script;
-    if (!f) throw InputError("cannot write '" + *out + "'");
+    write_text_file(*out, script);  // whole or not at all (golden/output_files.h)
   });
 }
 
