@@ -52,6 +52,24 @@ struct PuOutputs {
   uint32_t o_wdata = 0;
 };
 
+// A run of edges inside a frame at which both inputs are not empty and the output is not full,
+// without rst or start (PuFifoDriver's run-ahead: flags settled by the accesses made so far).
+// Registers and outputs afterwards are those of step() on every edge with those inputs.
+struct SettledRun {
+  // In: the words at the input FIFOs' heads (at least max_reads of each) and where to stop:
+  // after max_edges edges, after the edge of the max_reads-th read or the max_writes-th write
+  // (the flags are known to be settled up to there), or after the edge ending the frame.
+  const uint32_t* l_words = nullptr;
+  const uint32_t* r_words = nullptr;
+  uint64_t max_edges = 0, max_reads = 0, max_writes = 0;
+  // Out, edges counted from the run's first: edges run, the edges reading a word from both
+  // inputs (rinc), those writing one (winc) and the words written.
+  uint64_t edges = 0;
+  std::vector<uint64_t> read_edges, write_edges;
+  std::vector<uint32_t> write_words;
+  bool frame_ended = false;  // the last edge wrote the frame's last word (done, frame_count + 1)
+};
+
 class PuCore {
  public:
   virtual ~PuCore() = default;
@@ -69,6 +87,9 @@ class PuCore {
     return o;
   }
   virtual int arch() const = 0;
+  // A settled run (above), one call instead of a step() per edge. Throws std::logic_error
+  // outside a frame (not busy) or with max_reads or max_writes 0.
+  virtual void run_settled(SettledRun& run) = 0;
   // Starts dumping the internal signals; from then on every edge must be clocked (see
   // idle_edges_are_noops). Throws std::runtime_error for a core without RTL (the model core) or
   // a file that cannot be opened.

@@ -68,7 +68,6 @@ class PuFifoDriver::Side : public mem::SideSchedule {
 PuFifoDriver::PuFifoDriver(const Config& cfg, AsyncFifo* left, AsyncFifo* right, AsyncFifo* out)
     : cfg_(cfg), edge_(cfg.clk), left_(left), right_(right), out_(out), core_(make_pu_core(cfg.arch, cfg.core)) {
   if (!left || !right || !out) throw std::invalid_argument("PU driver needs three FIFOs");
-  model_ = dynamic_cast<PuModelCore*>(core_.get());
   for (AsyncFifo* f : {left, right})
     if (f->clock(AsyncFifo::kRead).hz != cfg.clk.hz || f->clock(AsyncFifo::kRead).phase_ps != cfg.clk.phase_ps)
       throw std::invalid_argument("PU driver: input FIFO " + f->config().name + " does not read on the PU clock");
@@ -226,18 +225,9 @@ void PuFifoDriver::run_ahead() {
     if (!settled_not_empty(left_, l_reads_, c, l_writes_seen_) || !settled_not_empty(right_, r_reads_, c, r_writes_seen_) ||
         !settled_not_full(out_, o_writes_, c, o_reads_seen_))
       return;
-    if (model_) {
-      uint64_t n = next_edge_ + kMaxAhead - c;
-      if (c < hold_first_ && hold_end_ > hold_first_) n = std::min(n, hold_first_ - c);  // stop where the hold begins
-      run_settled(c, n);
-      continue;
-    }
-    in_.l_empty = in_.r_empty = in_.o_full = false;
-    const EdgeResult r = step_core(c, true);
-    if (!r.out.busy) throw std::logic_error("PU driver: an edge run ahead inside a frame was not busy");
-    ++edges_ahead_;
-    ++sim_edge_;
-    if (r.frame_ended) end_frame_ahead(c, r.stall_count);
+    uint64_t n = next_edge_ + kMaxAhead - c;
+    if (c < hold_first_ && hold_end_ > hold_first_) n = std::min(n, hold_first_ - c);  // stop where the hold begins
+    run_settled(c, n);
   }
 }
 
@@ -245,7 +235,7 @@ void PuFifoDriver::run_ahead() {
 // leave room against the reads seen: the run stops at the edge where a count must be looked up
 // again, as the edge-by-edge loop above would.
 void PuFifoDriver::run_settled(uint64_t c, uint64_t max_edges) {
-  PuModelCore::SettledRun& s = settled_;
+  SettledRun& s = settled_;
   // A word takes at least one edge: no more than max_edges of them can be read.
   const uint64_t reads = std::min({l_writes_seen_ - l_reads_, r_writes_seen_ - r_reads_, max_edges});
   l_heads_.resize(reads);
@@ -259,7 +249,7 @@ void PuFifoDriver::run_settled(uint64_t c, uint64_t max_edges) {
   s.max_edges = max_edges;
   s.max_reads = reads;
   s.max_writes = out_->config().depth - (o_writes_ - o_reads_seen_);
-  model_->run_settled(s);
+  core_->run_settled(s);
   for (size_t i = 0; i < s.read_edges.size(); ++i) {
     left_side_->log(c + s.read_edges[i], l_heads_[i], true);
     right_side_->log(c + s.read_edges[i], r_heads_[i], true);
@@ -270,7 +260,7 @@ void PuFifoDriver::run_settled(uint64_t c, uint64_t max_edges) {
   o_writes_ += s.write_edges.size();
   edges_ahead_ += s.edges;
   sim_edge_ += s.edges;
-  if (s.frame_ended) end_frame_ahead(sim_edge_ - 1, model_->outputs().stall_count);
+  if (s.frame_ended) end_frame_ahead(sim_edge_ - 1, core_->outputs().stall_count);
 }
 
 void PuFifoDriver::end_frame_ahead(uint64_t done_edge, uint64_t stall_count) {

@@ -19,9 +19,9 @@
 // and the controller's code per batch instead of per cycle). What it computes ahead is *published*
 // only at the controller's pace -- its FIFO accesses, busy cycles and the frame's end become
 // visible exactly when the cycle-by-cycle driver would have produced them -- so every FIFO, the
-// controller and the board see the same sequence of events as without run-ahead. The model core
-// runs those edges as counters (PuModelCore::run_settled: up to the edge where a flag would need
-// looking up again), the Verilated core edge by edge.
+// controller and the board see the same sequence of events as without run-ahead. Each stretch of
+// settled edges, up to the edge where a flag would need looking up again, is one call to the
+// core (PuCore::run_settled): the model core runs it as counters, the Verilated core edge by edge.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -32,7 +32,6 @@
 #include "fifo/async_fifo.h"
 #include "time/time.h"
 #include "pu/pu_core.h"
-#include "pu/pu_model_core.h"
 
 namespace stereovp::pu {
 
@@ -112,7 +111,7 @@ class PuFifoDriver {
   bool full_at(mem::AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& seen) const;
   // Run-ahead (see the header comment): simulate edges sim_edge_.. while their flags are settled.
   void run_ahead();
-  // The model core's settled run from edge c (at most max_edges): its accesses logged.
+  // The core's settled run from edge c (at most max_edges): its accesses logged.
   void run_settled(uint64_t c, uint64_t max_edges);
   void end_frame_ahead(uint64_t done_edge, uint64_t stall_count);
   // One core edge c with in_'s flags set: feeds the head words, clocks, logs the FIFO accesses;
@@ -132,7 +131,6 @@ class PuFifoDriver {
   timing::EdgeCalc edge_;  // cfg_.clk (fixed)
   mem::AsyncFifo *left_, *right_, *out_;
   std::unique_ptr<PuCore> core_;
-  PuModelCore* model_ = nullptr;  // core_ when it is the model core
   std::unique_ptr<Side> left_side_, right_side_, out_side_;
   std::function<timing::ps_t()> controller_final_;
   std::function<bool(uint64_t, uint64_t)> start_gate_;
@@ -158,7 +156,7 @@ class PuFifoDriver {
   timing::ps_t final_memo_ = 0;
   uint64_t limit_memo_ = 0;
   PuInputs in_;
-  PuModelCore::SettledRun settled_;  // run_settled()'s, kept to avoid allocations
+  SettledRun settled_;  // run_settled()'s, kept to avoid allocations
   std::vector<uint32_t> l_heads_, r_heads_;
   bool running_ = false, start_high_ = false, in_advance_ = false;
   uint64_t started_ = 0, busy_cycles_ = 0, stall_total_ = 0;

@@ -35,26 +35,9 @@ class PuModelCore final : public PuCore {
   // Not busy and no start: clock() changes no register (the stall count needs stepping or pend).
   bool idle_edges_are_noops() const override { return true; }
 
-  // Run-ahead inside a frame (PuFifoDriver): edges at which both inputs are not empty and the
-  // output is not full, without rst or start, as the counters they come to -- rinc/winc per word,
-  // the matcher called once per run -- instead of edge by edge. Registers and outputs afterwards
-  // are those of step() on every edge with those inputs.
-  struct SettledRun {
-    // In: the words at the input FIFOs' heads (at least max_reads of each) and where to stop:
-    // after max_edges edges, after the edge of the max_reads-th read or the max_writes-th write
-    // (the flags are known to be settled up to there), or after the edge ending the frame.
-    const uint32_t* l_words = nullptr;
-    const uint32_t* r_words = nullptr;
-    uint64_t max_edges = 0, max_reads = 0, max_writes = 0;
-    // Out, edges counted from the run's first: edges run, the edges reading a word from both
-    // inputs (rinc), those writing one (winc) and the words written.
-    uint64_t edges = 0;
-    std::vector<uint64_t> read_edges, write_edges;
-    std::vector<uint32_t> write_words;
-    bool frame_ended = false;  // the last edge wrote the frame's last word (done, frame_count + 1)
-  };
-  // Throws std::logic_error outside a frame (not busy) or with max_reads or max_writes 0.
-  void run_settled(SettledRun& run);
+  // PuCore::run_settled as counters: the run's length in closed form, rinc/winc per word, the
+  // matcher called once per run instead of a push per edge.
+  void run_settled(SettledRun& run) override;
 
  private:
   void check_inputs_arrived(int x_last, int y, uint64_t pushed) const;

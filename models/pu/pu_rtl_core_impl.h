@@ -76,6 +76,39 @@ class RtlPuCore final : public PuCore {
 
   int arch() const override { return arch_; }
 
+  // Edge by edge as step(), with only the head words written per edge (the flags are low for the
+  // whole run) and no PuInputs/PuOutputs copies: the driver's run-ahead without a virtual call
+  // per edge. With a waveform open every edge is dumped as step() dumps it.
+  void run_settled(SettledRun& s) override {
+    if (!m_->busy || s.max_reads == 0 || s.max_writes == 0)
+      throw std::logic_error("RtlPuCore: settled run outside a frame or with nothing settled");
+    s.read_edges.clear();
+    s.write_edges.clear();
+    s.write_words.clear();
+    s.frame_ended = false;
+    m_->rst = m_->start = m_->l_empty = m_->r_empty = m_->o_full = 0;
+    const uint32_t frames = m_->frame_count;
+    uint64_t e = 0, reads = 0;
+    while (e < s.max_edges) {
+      m_->l_rdata = s.l_words[reads];
+      m_->r_rdata = s.r_words[reads];
+      m_->eval();
+      if (vcd_) dump_fall();
+      if (!m_->busy) throw std::logic_error("RtlPuCore: an edge of a settled run was not busy");
+      const bool winc = m_->o_winc;
+      if (m_->l_rinc) s.read_edges.push_back(e), ++reads;
+      if (winc) s.write_edges.push_back(e), s.write_words.push_back(m_->o_wdata);
+      clock();
+      ++e;
+      if (winc && m_->frame_count != frames) {  // the frame's last word (stereo_pu.v: frames counts at winc)
+        s.frame_ended = true;
+        break;
+      }
+      if (reads == s.max_reads || s.write_edges.size() == s.max_writes) break;  // a flag needs looking up
+    }
+    s.edges = e;
+  }
+
   // stereo_pu.v: every register is written only under rst, init (start & ~busy), en (needs
   // stepping), push (l_rinc: needs en), or, in the sequencing block, stepping or pend (busy).
   // So with rst and start low and busy low an edge holds every register, and the outputs are

@@ -122,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(AllArchs, ModelCore, ::testing::ValuesIn(cases()),
 
 // Clocks the RTL through the edges of a settled run of the model core with the same settled
 // inputs and compares what they did; returns whether the frame ended. li: words read so far.
-bool settled_run_equals_rtl(const pu::PuModelCore::SettledRun& run, pu::PuCore& rtl, pu::PuInputs& in,
+bool settled_run_equals_rtl(const pu::SettledRun& run, pu::PuCore& rtl, pu::PuInputs& in,
                             const std::vector<uint32_t>& lw, const std::vector<uint32_t>& rw, size_t& li,
                             const std::string& at) {
   EXPECT_GT(run.edges, 0u) << at;
@@ -154,17 +154,18 @@ bool settled_run_equals_rtl(const pu::PuModelCore::SettledRun& run, pu::PuCore& 
   return ended;
 }
 
-// Settled runs (PuModelCore::run_settled, the driver's run-ahead: counters instead of edges)
-// against the Verilated RTL clocked edge by edge with the same settled flags: the same edges
-// reading and writing, the same words, and afterwards the same pins. Between the runs, edges with
-// random stalls step both cores as above, so the runs start at every phase of the control:
-// inside the pipeline lead, mid-word, at row ends, with a word pending, at the frame's end.
-TEST(ModelCore, SettledRunsEqualRtlEdgeByEdge) {
+// Settled runs (PuCore::run_settled, the driver's run-ahead) of the given core against the
+// Verilated RTL clocked edge by edge with the same settled flags: the same edges reading and
+// writing, the same words, and afterwards the same pins. Between the runs, edges with random
+// stalls step both cores as above, so the runs start at every phase of the control: inside the
+// pipeline lead, mid-word, at row ends, with a word pending, at the frame's end.
+void expect_settled_runs_equal_rtl_edge_by_edge(const std::string& core) {
   for (int arch = 1; arch <= 5; ++arch) {
     std::mt19937 rng(uint32_t(100 + arch));
     const int W = arch == 2 ? 37 : 29 + 4 * arch, H = 9;  // widths with and without a partial last word
     auto rtl = pu::make_pu_core(arch, "rtl");
-    pu::PuModelCore model(arch);
+    auto settled_core = pu::make_pu_core(arch, core);
+    pu::PuCore& model = *settled_core;
     pu::PuInputs in;
     in.rst = true;
     for (int i = 0; i < 2; ++i) {
@@ -190,10 +191,10 @@ TEST(ModelCore, SettledRunsEqualRtlEdgeByEdge) {
       in.threshold = 10;
       bool started = false, done = false;
       for (int guard = 0; guard < 100000 && !done; ++guard) {
-        const std::string at = "arch " + std::to_string(arch) + " frame " + std::to_string(f) + " edge " +
+        const std::string at = core + " arch " + std::to_string(arch) + " frame " + std::to_string(f) + " edge " +
                                std::to_string(edge);
         if (started && rng() % 3 == 0) {
-          pu::PuModelCore::SettledRun run;
+          pu::SettledRun run;
           run.l_words = &lw[li];
           run.r_words = &rw[li];
           run.max_reads = std::min<uint64_t>(lw.size() - li, rng() % 12 + 1);
@@ -232,9 +233,24 @@ TEST(ModelCore, SettledRunsEqualRtlEdgeByEdge) {
       }
       ASSERT_TRUE(done) << "arch " << arch << " frame " << f << " did not finish";
     }
-    EXPECT_GT(runs, 20u) << "arch " << arch;
-    EXPECT_GT(settled_edges, uint64_t(W * H)) << "arch " << arch << ": the runs covered too little";
+    EXPECT_GT(runs, 20u) << core << " arch " << arch;
+    EXPECT_GT(settled_edges, uint64_t(W * H)) << core << " arch " << arch << ": the runs covered too little";
   }
+}
+
+TEST(ModelCore, SettledRunsEqualRtlEdgeByEdge) { expect_settled_runs_equal_rtl_edge_by_edge("model"); }
+
+// The Verilated core's own settled runs (one call for the run's edges, only the head words set
+// per edge) against a second Verilated core clocked edge by edge through step()'s path.
+TEST(RtlCore, SettledRunsEqualRtlEdgeByEdge) { expect_settled_runs_equal_rtl_edge_by_edge("rtl"); }
+
+TEST(RtlCore, SettledRunOutsideAFrameThrows) {
+  auto rtl = pu::make_pu_core(1, "rtl");
+  std::vector<uint32_t> words(4, 0);
+  pu::SettledRun run;
+  run.l_words = run.r_words = words.data();
+  run.max_edges = run.max_reads = run.max_writes = 4;
+  EXPECT_THROW(rtl->run_settled(run), std::logic_error);  // never started: not busy
 }
 
 TEST(ModelCore, RejectsBadArchAndCore) {
