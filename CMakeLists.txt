@@ -25,8 +25,13 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(STEREOVP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(STEREOVP_SANITIZE)
-  # No recovery: a UBSan report fails the test that hit it instead of scrolling past.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # No recovery: a UBSan report fails the test that hit it instead of scrolling past. The asan
+  # preset configures Release, so that the Verilated libraries compile exactly as in build/ and come
+  # from ccache (cmake/Sanitizers.cmake takes these options off them again); -O2 -g gives the code
+  # under test RelWithDebInfo's optimisation and the line numbers of its reports.
+  set(STEREOVP_SANITIZE_OPTIONS -fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -O2 -g)
+  add_compile_options(${STEREOVP_SANITIZE_OPTIONS})
   add_link_options(-fsanitize=address,undefined)
 endif()
 option(STEREOVP_TSAN "Build with ThreadSanitizer (the tsan preset: the PNG writer thread's tests)" OFF)

@@ -1,16 +1,28 @@
 # The asan preset (STEREOVP_SANITIZE): the project's own code under ASan + UBSan, the code Verilator
 # generates from the RTL (and its runtime) without. The RTL is proven by the release build's cycle-
-# exact suites; instrumenting its generated C++ (one huge evaluation function per model) made the
-# sanitizer build several times slower to compile and its RTL-core runs slower, for reports that
-# would be about Verilator's output, not about the code under test (docs/testing.md).
-# Called once every target is defined: each target that compiles verilated.cpp is a Verilated model.
+# exact suites; a report inside its generated evaluation code would be about Verilator's output, not
+# about the code under test. Each Verilated library gets back exactly the compile line of the
+# release build (the preset is Release; the sanitizer options, -O2 and -g are removed again), so
+# its objects are the release build's, from ccache: compiled on their own, with the debug info
+# RelWithDebInfo gave them, one trace file took 6 to 19 minutes (docs/testing.md).
+# Called once every target is defined: each target that compiles verilated.cpp is a Verilated
+# library; every other C++ source in it would lose its instrumentation, so there must be none.
 function(stereovp_sanitize_skip_verilated dir)
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
   foreach(target IN LISTS targets)
     get_target_property(sources ${target} SOURCES)
-    if(sources MATCHES "/verilated\\.cpp(;|$)")
-      target_compile_options(${target} PRIVATE -fno-sanitize=all)
+    if(NOT sources MATCHES "/verilated\\.cpp(;|$)")
+      continue()
     endif()
+    foreach(source IN LISTS sources)
+      if(source MATCHES "\\.(c|cc|cpp|cxx)$" AND NOT source MATCHES "^(${VERILATOR_ROOT}|${CMAKE_BINARY_DIR})/")
+        message(FATAL_ERROR "stereovp: the Verilated library ${target} compiles ${source}, "
+          "which the asan build would leave uninstrumented (cmake/Sanitizers.cmake)")
+      endif()
+    endforeach()
+    get_target_property(options ${target} COMPILE_OPTIONS)
+    list(REMOVE_ITEM options ${STEREOVP_SANITIZE_OPTIONS})
+    set_property(TARGET ${target} PROPERTY COMPILE_OPTIONS ${options})
   endforeach()
   get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
   foreach(subdir IN LISTS subdirs)
