@@ -63,7 +63,11 @@ function(stereovp_add_test name)
     foreach(label IN LISTS T_LABELS)
       list(APPEND label_properties LABELS ${label})
     endforeach()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    # NO_PRETTY_VALUES: a value-parameterised test is named by its instantiation's name generator
+    # only (every INSTANTIATE_TEST_SUITE_P has one). Otherwise CMake 3.25 keeps gtest's
+    # "# GetParam() = <bytes>" comment in the name of each test whose suffix is not a number, and
+    # bytes of pointers make the names, and so CTest's timing data, differ from build to build.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
       PROPERTIES TIMEOUT ${T_TIMEOUT} ${label_properties})
   endif()
 endfunction()

@@ -135,7 +135,8 @@ TEST_P(MatcherMiddlebury, AgreesWithNaive) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedData, MatcherMiddlebury, ::testing::ValuesIn(stereovp::testing::middlebury_sets()));
+INSTANTIATE_TEST_SUITE_P(SharedData, MatcherMiddlebury, ::testing::ValuesIn(stereovp::testing::middlebury_sets()),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace
 

@@ -131,7 +131,8 @@ TEST_P(ThesisClocks, CleanAndRealTime) {
   fs::remove_all(out);
 }
 
-INSTANTIATE_TEST_SUITE_P(Arch, ThesisClocks, ::testing::Values(1, 2, 3, 4, 5));
+INSTANTIATE_TEST_SUITE_P(Arch, ThesisClocks, ::testing::Values(1, 2, 3, 4, 5),
+                         [](const ::testing::TestParamInfo<int>& i) { return "arch" + std::to_string(i.param); });
 
 // The thesis' single-buffer layout: cameras (a line per ~47.5 us) overwrite lines the PU (a line
 // per 64 us) has not read, and the run says so: torn frames counted, exit status 4.

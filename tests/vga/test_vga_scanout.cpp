@@ -18,6 +18,7 @@
 #include "fifo/async_fifo.h"
 #include "golden/errors.h"
 #include "vga/vga_scanout.h"
+#include "vga_clocks.h"
 #include "vga_test_util.h"
 
 using namespace stereovp::vga;
@@ -191,8 +192,7 @@ TEST_P(FullFifo, ZeroUnderflowsAndTheScreenshotIsTheSource) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Clocks, FullFifo,
-                         ::testing::Values(VgaTiming::kVesaMHz, VgaTiming::kTerasicMHz, VgaTiming::kBoardOscMHz));
+INSTANTIATE_TEST_SUITE_P(Clocks, FullFifo, pixel_clocks_mhz(), pixel_clock_name);
 
 TEST(VgaScanout, StoppedProducerUnderflowsEveryLaterWord) {
   const fs::path dir = temp_dir("stop");

@@ -8,6 +8,7 @@
 
 #include "golden/errors.h"
 #include "vga/vga_timing.h"
+#include "vga_clocks.h"
 
 using namespace stereovp::vga;
 using stereovp::timing::kPsPerSecond;
@@ -43,8 +44,8 @@ TEST_P(FramePeriod, Is800x525PixelClocks) {
   EXPECT_NEAR(t.line_rate_hz(), double(hz) / 800.0, 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Clocks, FramePeriod,
-                         ::testing::Values(VgaTiming::kVesaMHz, VgaTiming::kTerasicMHz, VgaTiming::kBoardOscMHz));
+INSTANTIATE_TEST_SUITE_P(Clocks, FramePeriod, stereovp::vga::testing::pixel_clocks_mhz(),
+                         stereovp::vga::testing::pixel_clock_name);
 
 TEST(VgaTiming, KnownFrameRates) {
   EXPECT_NEAR(VgaTiming(VgaTiming::config_mhz(25.175)).frame_rate_hz(), 59.9405, 1e-3);
