@@ -29,3 +29,11 @@ function(stereovp_sanitize_skip_verilated dir)
     stereovp_sanitize_skip_verilated(${subdir})
   endforeach()
 endfunction()
+
+# Every program that links SystemC gets tests/sanitizers/systemc_main_stack.cpp (its symbol is
+# made undefined so that the linker takes the object from the archive): it repairs ASan's record of
+# the main thread's stack at exit, which Debian's libsystemc leaves on a coroutine's stack.
+add_library(stereovp_asan_systemc STATIC ${PROJECT_SOURCE_DIR}/tests/sanitizers/systemc_main_stack.cpp)
+target_compile_options(stereovp_asan_systemc PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(stereovp_systemc INTERFACE stereovp_asan_systemc)
+target_link_options(stereovp_systemc INTERFACE "LINKER:--undefined=stereovp_asan_systemc_main_stack")
