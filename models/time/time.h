@@ -38,8 +38,10 @@ struct Clock {
     const std::uint64_t q = k / hz, r = k % hz, a = kPsPerSecond / hz, b = kPsPerSecond % hz;
     return phase_ps + q * kPsPerSecond + r * a + (r * b) / hz;
   }
-  // The jittered time of edge k whose nominal time is e (never before time 0).
-  ps_t jittered(ps_t e, std::uint64_t k) const {
+  // The jittered time of edge k whose nominal time is e (never before time 0). Out of line and
+  // cold, as jittered_at_or_after: only a jitter fault takes them, and inlined into every edge()
+  // they kept the fault-free hot paths (FIFO levels, the PU driver's limit) from being inlined.
+  [[gnu::noinline, gnu::cold]] ps_t jittered(ps_t e, std::uint64_t k) const {
     std::uint64_t z = jitter_seed + (k + 1) * 0x9e3779b97f4a7c15ULL;  // splitmix64
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
@@ -50,7 +52,10 @@ struct Clock {
   // Index of the first edge at or after time t.
   std::uint64_t at_or_after(ps_t t) const {
     const std::uint64_t k = nominal_at_or_after(t);
-    if (!jitter_ps) return k;
+    return jitter_ps ? jittered_at_or_after(t, k) : k;
+  }
+  // at_or_after with jitter, from the nominal answer k.
+  [[gnu::noinline, gnu::cold]] std::uint64_t jittered_at_or_after(ps_t t, std::uint64_t k) const {
     if (k > 0 && edge(k - 1) >= t) return k - 1;
     return edge(k) >= t ? k : k + 1;
   }
