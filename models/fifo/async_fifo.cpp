@@ -85,8 +85,10 @@ bool AsyncFifo::flag_after(std::int64_t k) {
   return S == kWrite ? own - other == cfg_.depth : own == other;
 }
 
+// Inlined into its two callers (the write level of the high water, wlevel_after): the fault check
+// and its out-of-line call would otherwise keep it a call of its own on every accepted write.
 template <AsyncFifo::Side S>
-unsigned AsyncFifo::level_after(std::int64_t k) {
+[[gnu::always_inline]] inline unsigned AsyncFifo::level_after(std::int64_t k) {
   if (faulty_) return faulty_level(S, k);
   if (k < 0) return 0;
   const std::uint64_t other = synced_count<S>(k, 1), own = own_count<S>(k);

@@ -111,7 +111,7 @@ bool PuFifoDriver::full_at(AsyncFifo* f, uint64_t writes, uint64_t c, uint64_t& 
 }
 
 // Edge c needs every controller access before t(c-3): allowed while t(c-3) <= final.
-uint64_t PuFifoDriver::safe_edge_limit() {
+[[gnu::always_inline]] inline uint64_t PuFifoDriver::safe_edge_limit() {  // (one caller, asked per controller step)
   const ps_t f = controller_final_();
   // Asked before every controller step, mostly with the same answer: keep the last limit.
   if (have_memo_ && f == final_memo_) return limit_memo_;
