@@ -248,23 +248,31 @@ ps_t AsyncFifo::attached_accept_time(std::uint64_t n, ps_t t_limit) {
   return l.t[n - 1 - l.base];
 }
 
-ps_t AsyncFifo::direct_write_ps(std::uint64_t k) {
-  if (ext_[kWrite].sched) throw std::logic_error("AsyncFifo: write side is attached to a schedule");
-  if (static_cast<std::int64_t>(k) <= last_direct_edge_[kWrite])
-    throw std::logic_error("AsyncFifo: write edges must increase");
+// The direct side's per-access paths below are inlined into their callers in this file (a call of
+// their own on every word of a burst otherwise); their errors are thrown out of line.
+[[noreturn, gnu::noinline, gnu::cold]] static void throw_logic(const char* what) {
+  throw std::logic_error(std::string("AsyncFifo: ") + what);
+}
+[[noreturn, gnu::noinline, gnu::cold]] static void throw_logic(const std::string& fifo, const char* what) {
+  throw std::logic_error("fifo " + fifo + ": " + what);
+}
+
+[[gnu::always_inline]] inline ps_t AsyncFifo::direct_write_ps(std::uint64_t k) {
+  if (ext_[kWrite].sched) throw_logic("write side is attached to a schedule");
+  if (static_cast<std::int64_t>(k) <= last_direct_edge_[kWrite]) throw_logic("write edges must increase");
   const ps_t t = edge(kWrite, k);
   // Causality: an attached reader already evaluated at edge j saw W(< tr(j-3)); a new write
   // before that instant would have changed its outcome.
   const Ext& r = ext_[kRead];
   if (r.sched && r.min_edge >= 4 && t < edge(kRead, r.min_edge - 1 - 3))
-    throw std::logic_error("fifo " + cfg_.name + ": write behind the evaluated reader (causality)");
+    throw_logic(cfg_.name, "write behind the evaluated reader (causality)");
   last_direct_edge_[kWrite] = static_cast<std::int64_t>(k);
   last_direct_ps_[kWrite] = t;
   return t;
 }
 
-std::uint64_t AsyncFifo::reads_before_write_edge(std::int64_t j) {
-  if (faulty_) throw std::logic_error("fifo " + cfg_.name + ": the batch engine's cached accesses with a synchronizer fault");
+[[gnu::always_inline]] inline std::uint64_t AsyncFifo::reads_before_write_edge(std::int64_t j) {
+  if (faulty_) throw_logic(cfg_.name, "the batch engine's cached accesses with a synchronizer fault");
   if (j < 0) return 0;  // before edge 0: the synchronizer's reset value
   // Stored by the level after edge j + 1. Final only for an attached reader, which this FIFO
   // evaluates itself (a direct one may still read before tw(j)).
@@ -311,14 +319,13 @@ bool AsyncFifo::write_edge(std::uint64_t k, std::uint32_t data) {
   return true;
 }
 
-ps_t AsyncFifo::direct_read_ps(std::uint64_t i) {
-  if (ext_[kRead].sched) throw std::logic_error("AsyncFifo: read side is attached to a schedule");
-  if (static_cast<std::int64_t>(i) <= last_direct_edge_[kRead])
-    throw std::logic_error("AsyncFifo: read edges must increase");
+[[gnu::always_inline]] inline ps_t AsyncFifo::direct_read_ps(std::uint64_t i) {
+  if (ext_[kRead].sched) throw_logic("read side is attached to a schedule");
+  if (static_cast<std::int64_t>(i) <= last_direct_edge_[kRead]) throw_logic("read edges must increase");
   const ps_t t = edge(kRead, i);
   const Ext& w = ext_[kWrite];
   if (w.sched && w.min_edge >= 4 && t < edge(kWrite, w.min_edge - 1 - 3))
-    throw std::logic_error("fifo " + cfg_.name + ": read behind the evaluated writer (causality)");
+    throw_logic(cfg_.name, "read behind the evaluated writer (causality)");
   last_direct_edge_[kRead] = static_cast<std::int64_t>(i);
   last_direct_ps_[kRead] = t;
   return t;
