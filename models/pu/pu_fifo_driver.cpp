@@ -121,7 +121,7 @@ uint64_t PuFifoDriver::safe_edge_limit() {
   return limit_memo_ = k + 3;
 }
 
-// Inlined into both callers: one call per PU cycle is measurable in the model-core run.
+// Inlined into cycle(): one call per PU cycle is measurable in the model-core run.
 [[gnu::always_inline]] inline PuFifoDriver::EdgeResult PuFifoDriver::step_core(uint64_t c, bool in_frame) {
   in_.l_rdata = in_.l_empty ? 0 : left_->word(l_reads_);
   in_.r_rdata = in_.r_empty ? 0 : right_->word(r_reads_);
