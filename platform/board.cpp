@@ -29,6 +29,10 @@
 #include "pu/pu_start_gate.h"
 #include "time/sc_now.h"
 
+// Defined only in the asan build (tests/sanitizers/systemc_main_stack.cpp): tells ASan that the
+// main thread is back on its own stack, which libsystemc does not after an SC_THREAD returned.
+extern "C" void stereovp_asan_systemc_main_stack_resync() __attribute__((weak));
+
 namespace stereovp::platform {
 
 using timing::now_ps;
@@ -300,6 +304,7 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
                    static_cast<unsigned long long>(board.pu().frames_done()), cfg.frames);
   };
   sc_core::sc_start(control->time_limit());
+  if (stereovp_asan_systemc_main_stack_resync) stereovp_asan_systemc_main_stack_resync();
   if (tty) std::fprintf(stderr, "\n");
   if (observers.sink_error()) std::rethrow_exception(observers.sink_error());
 
