@@ -1,13 +1,20 @@
 # The CI subset of the asan build (docs/testing.md, "The asan stage"): the test programs below,
-# the model-level ones measured clean and quick under ASan + UBSan (no SystemC, no stereovp run).
-# They get the label asan_ci there, and the target asan_ci builds only them. The rest of the suite
-# under ASan is `scripts/test_sanitizers.sh asan`.
+# chosen by their measured time under ASan + UBSan: the model-level programs, every SystemC model
+# program, and the `stereovp run` programs on the model core (test_run, test_monitor). They get
+# the label asan_ci there, and the target asan_ci builds only them. The rest of the suite under
+# ASan is `scripts/test_sanitizers.sh asan`.
 set(STEREOVP_ASAN_CI_TESTS
   test_fifo_model test_memctrl_unit test_memctrl_equiv test_i2c test_fault_plan test_trace
   test_golden_matcher test_golden_accuracy test_golden_evaluator test_golden_scene test_golden_camera_gray
   test_golden_image_writer test_vga_timing test_vga_scanout test_camera_d5m test_board_config test_contention
   test_pu_model_alone
-  fuzz_replay_config fuzz_replay_d5m_i2c fuzz_replay_image_source fuzz_replay_sweep_spec)
+  fuzz_replay_config fuzz_replay_d5m_i2c fuzz_replay_image_source fuzz_replay_sweep_spec
+  # SystemC
+  test_bus test_ssram test_board_regs test_copy_engine test_memctrl_regs test_pu_module test_pu_regs
+  test_i2c_regs test_firmware_runner test_board_control test_memctrl_tlm test_vga_regs test_camif_regs
+  test_vga_module test_vga_tlm test_firmware_watchdog
+  # stereovp run
+  test_run test_monitor)
 if(STEREOVP_SANITIZE AND NOT TARGET asan_ci)  # (this file is included twice)
   add_custom_target(asan_ci)
 endif()

@@ -30,6 +30,13 @@ target_include_directories(fw_vga_on_pu_output PRIVATE ${STEREOVP_SDK_INCLUDE_DI
 stereovp_test_firmware(fw_crash_null SOURCES firmware/crash.c DEFINES CRASH_NULL)
 stereovp_test_firmware(fw_crash_div SOURCES firmware/crash.c DEFINES CRASH_DIV)
 stereovp_test_firmware(fw_crash_stack SOURCES firmware/crash.c DEFINES CRASH_STACK)
+# Their faults are the tests' input: in the asan build they stay uninstrumented, so that they fault
+# as a firmware does (caught by models/cpu/firmware_guard.cpp), not in an ASan or UBSan check.
+if(STEREOVP_SANITIZE)
+  foreach(fw fw_crash_null fw_crash_div fw_crash_stack)
+    target_compile_options(${fw} PRIVATE -fno-sanitize=all)
+  endforeach()
+endif()
 stereovp_test_firmware(fw_returns_3 SOURCES firmware/returns_3.c)
 stereovp_test_firmware(fw_no_entry SOURCES firmware/no_entry.c)
 stereovp_test_firmware(fw_wrong_abi SOURCES firmware/wrong_abi.c)
