@@ -303,8 +303,15 @@ BoardResult run_board(const BoardConfig& cfg, const std::string& vga_png_pattern
       std::fprintf(stderr, "\rstereovp: %.1f ms simulated, PU frame %llu/%d", double(now_ps()) / 1e9,
                    static_cast<unsigned long long>(board.pu().frames_done()), cfg.frames);
   };
-  sc_core::sc_start(control->time_limit());
-  if (stereovp_asan_systemc_main_stack_resync) stereovp_asan_systemc_main_stack_resync();
+  {
+    // However sc_start ends: an error inside the run comes out of it as an exception.
+    struct MainStackResync {
+      ~MainStackResync() {
+        if (stereovp_asan_systemc_main_stack_resync) stereovp_asan_systemc_main_stack_resync();
+      }
+    } resync;
+    sc_core::sc_start(control->time_limit());
+  }
   if (tty) std::fprintf(stderr, "\n");
   if (observers.sink_error()) std::rethrow_exception(observers.sink_error());
 
