@@ -12,8 +12,10 @@
 // skip unpoisoning the stack ("ignoring requested __asan_handle_no_return") and report a false
 // stack-use-after-scope. docs/testing.md, "SystemC under ASan".
 #include <pthread.h>
+#include <sanitizer/asan_interface.h>
 #include <sanitizer/common_interface_defs.h>
 
+#include <cstdint>
 #include <cstdlib>
 
 extern "C" {
@@ -33,6 +35,13 @@ extern "C" void stereovp_asan_systemc_main_stack_resync() {
   void* fake_stack = nullptr;
   __sanitizer_start_switch_fiber(&fake_stack, bottom, size);
   __sanitizer_finish_switch_fiber(fake_stack, nullptr, nullptr);
+  // An exception thrown while ASan's record was wrong was unwound without unpoisoning the frames
+  // it left (ASan warns "ignoring requested __asan_handle_no_return"): clear the stack below this
+  // frame, which holds nothing live, as ASan itself does above the frame of a throw.
+  char here = 0;
+  const auto low = reinterpret_cast<std::uintptr_t>(bottom);
+  const auto high = (reinterpret_cast<std::uintptr_t>(&here) - 4096) & ~std::uintptr_t(4095);
+  if (high > low) __asan_unpoison_memory_region(bottom, high - low);
 }
 
 namespace {
