@@ -12,6 +12,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(pwd)}"
+# These builds carry -g, for which ccache would also hash the current folder: a fresh clone in
+# another place (CI) then compiled every instrumented file again. Without it, debug info names the
+# folder of the build that filled the cache; the reports' file:line stay right (relative paths).
+export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-true}"
 JOBS=${JOBS:-$(nproc)}
 # What the asan stage leaves out, and why (a CTest label regex): the Slurm cluster test and the
 # package test build and install other things than the code under test.
