@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "fifo/schedule.h"
 
 namespace stereovp::mem::testing {
@@ -50,5 +52,18 @@ class VecSchedule : public SideSchedule {
   std::size_t pos_ = 0;
   const std::vector<std::uint32_t>& data_;
 };
+
+// The lazily evaluated side's outcomes, request by request, against the reference's (`with_words`:
+// the words it read too).
+inline void expect_outcomes(const VecSchedule& attached, const std::vector<VecSchedule::Out>& want, bool with_words) {
+  ASSERT_EQ(attached.out.size(), want.size());
+  for (std::size_t j = 0; j < want.size(); ++j) {
+    ASSERT_EQ(attached.out[j].edge, want[j].edge);
+    ASSERT_EQ(attached.out[j].accepted, want[j].accepted) << "attached access at edge " << want[j].edge;
+    if (with_words) {
+      ASSERT_EQ(attached.out[j].word, want[j].word) << "attached read data at edge " << want[j].edge;
+    }
+  }
+}
 
 }  // namespace stereovp::mem::testing

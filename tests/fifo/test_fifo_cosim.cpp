@@ -21,6 +21,7 @@ using namespace stereovp::mem;
 namespace {
 
 using stereovp::mem::testing::bursty;
+using stereovp::mem::testing::expect_outcomes;
 using stereovp::mem::testing::VecSchedule;
 
 enum class Mode { kBothDirect, kWriterAttached, kReaderAttached };
@@ -31,6 +32,47 @@ struct CosimCase {
   Mode mode;
   std::uint64_t seed;
 };
+
+template <class Top>
+void reset(Top& top) {
+  top.wclk = 0; top.rclk = 0; top.winc = 0; top.rinc = 0; top.wdata = 0;
+  top.wrst_n = 1; top.rrst_n = 1;  // a real falling edge of the asynchronous resets
+  top.eval();
+  top.wrst_n = 0; top.rrst_n = 0;
+  top.eval();
+  top.wrst_n = 1; top.rrst_n = 1;
+  top.eval();
+}
+
+struct Before {  // the RTL's flags and read data as the clock edges sample them
+  bool full, empty;
+  std::uint32_t rdata;
+};
+
+// One instant of the two clocks: requests set up, then the rising edge(s) present, then low again.
+template <class Top>
+Before clock_edge(Top& top, bool we, bool re, bool wi, bool ri, std::uint32_t wdata) {
+  top.winc = wi; top.wdata = wdata; top.rinc = ri;
+  top.eval();
+  const Before pre{static_cast<bool>(top.wfull), static_cast<bool>(top.rempty), static_cast<std::uint32_t>(top.rdata)};
+  if (we) top.wclk = 1;
+  if (re) top.rclk = 1;
+  top.eval();
+  top.wclk = 0; top.rclk = 0;
+  top.eval();
+  return pre;
+}
+
+// The test must have exercised both flags and both kinds of loss.
+void expect_exercised(std::uint64_t overflows, std::uint64_t underflows, std::uint64_t full_edges,
+                      std::uint64_t empty_edges) {
+  EXPECT_GT(overflows, 10u);
+  EXPECT_GT(underflows, 10u);
+  EXPECT_GT(full_edges, 100u);
+  EXPECT_GT(empty_edges, 100u);
+  ::testing::Test::RecordProperty("overflows", std::to_string(overflows));
+  ::testing::Test::RecordProperty("underflows", std::to_string(underflows));
+}
 
 template <class Top>
 void run_cosim(const CosimCase& cc) {
@@ -50,13 +92,7 @@ void run_cosim(const CosimCase& cc) {
 
   auto ctx = std::make_unique<VerilatedContext>();
   auto top = std::make_unique<Top>(ctx.get());
-  top->wclk = 0; top->rclk = 0; top->winc = 0; top->rinc = 0; top->wdata = 0;
-  top->wrst_n = 1; top->rrst_n = 1;  // a real falling edge of the asynchronous resets
-  top->eval();
-  top->wrst_n = 0; top->rrst_n = 0;
-  top->eval();
-  top->wrst_n = 1; top->rrst_n = 1;
-  top->eval();
+  reset(*top);
 
   RefAsyncFifo ref(depth, 32);
   AsyncFifo::Config fc;
@@ -74,15 +110,7 @@ void run_cosim(const CosimCase& cc) {
     const ps_t t = std::min(tw, tr);
     const bool we = tw == t, re = tr == t;
     const bool wi = we && winc[kw], ri = re && rinc[kr];
-    top->winc = wi; top->wdata = we ? wdata[kw] : 0; top->rinc = ri;
-    top->eval();
-    const bool pre_full = top->wfull, pre_empty = top->rempty;
-    const std::uint32_t pre_rdata = top->rdata;
-    if (we) top->wclk = 1;
-    if (re) top->rclk = 1;
-    top->eval();
-    top->wclk = 0; top->rclk = 0;
-    top->eval();
+    const auto [pre_full, pre_empty, pre_rdata] = clock_edge(*top, we, re, wi, ri, we ? wdata[kw] : 0);
 
     RefAsyncFifo::Edge e;
     e.wedge = we; e.winc = wi; e.wdata = we ? wdata[kw] : 0; e.redge = re; e.rinc = ri;
@@ -138,32 +166,13 @@ void run_cosim(const CosimCase& cc) {
   // Attached side: evaluate the rest of its span and compare request by request.
   const ps_t end = std::min(wclk.edge(kw), rclk.edge(kr));
   model.advance_attached_to(end);
-  if (cc.mode == Mode::kWriterAttached) {
-    ASSERT_EQ(wsched.out.size(), rtl_w.size());
-    for (std::size_t j = 0; j < rtl_w.size(); ++j) {
-      ASSERT_EQ(wsched.out[j].edge, rtl_w[j].edge);
-      ASSERT_EQ(wsched.out[j].accepted, rtl_w[j].accepted) << "attached write at edge " << rtl_w[j].edge;
-    }
-  }
-  if (cc.mode == Mode::kReaderAttached) {
-    ASSERT_EQ(rsched.out.size(), rtl_r.size());
-    for (std::size_t j = 0; j < rtl_r.size(); ++j) {
-      ASSERT_EQ(rsched.out[j].edge, rtl_r[j].edge);
-      ASSERT_EQ(rsched.out[j].accepted, rtl_r[j].accepted) << "attached read at edge " << rtl_r[j].edge;
-      ASSERT_EQ(rsched.out[j].word, rtl_r[j].word) << "attached read data at edge " << rtl_r[j].edge;
-    }
-  }
+  if (cc.mode == Mode::kWriterAttached) ASSERT_NO_FATAL_FAILURE(expect_outcomes(wsched, rtl_w, false));
+  if (cc.mode == Mode::kReaderAttached) ASSERT_NO_FATAL_FAILURE(expect_outcomes(rsched, rtl_r, true));
   EXPECT_EQ(model.stats().overflow.count, rtl_ovf);
   EXPECT_EQ(model.stats().underflow.count, rtl_udf);
   EXPECT_EQ(model.stats().writes, rtl_writes);
   EXPECT_EQ(model.stats().reads, rtl_reads);
-  // The test must have exercised both flags and both kinds of loss.
-  EXPECT_GT(rtl_ovf, 10u);
-  EXPECT_GT(rtl_udf, 10u);
-  EXPECT_GT(full_edges, 100u);
-  EXPECT_GT(empty_edges, 100u);
-  ::testing::Test::RecordProperty("overflows", std::to_string(rtl_ovf));
-  ::testing::Test::RecordProperty("underflows", std::to_string(rtl_udf));
+  expect_exercised(rtl_ovf, rtl_udf, full_edges, empty_edges);
 }
 
 class FifoCosim : public ::testing::TestWithParam<CosimCase> {};

@@ -22,6 +22,7 @@ using namespace stereovp::mem;
 namespace {
 
 using stereovp::mem::testing::bursty;
+using stereovp::mem::testing::expect_outcomes;
 using stereovp::mem::testing::VecSchedule;
 
 enum class Mode { kBothDirect, kWriterAttached, kReaderAttached };
@@ -39,6 +40,44 @@ struct Flip {
   unsigned bit;
 };
 
+// Corrupted words, from the reference's data: the reads should return the written words in
+// order, each once. A read of anything older (or of a slot never written) is one corrupted
+// word; a read of a newer one skips the words in between, each corrupted.
+std::uint64_t corrupted_words(const std::vector<VecSchedule::Out>& writes, const std::vector<VecSchedule::Out>& reads) {
+  std::unordered_map<std::uint32_t, std::uint64_t> written;  // word -> write number
+  for (const auto& w : writes)
+    if (w.accepted) written.emplace(w.word, written.size());
+  std::uint64_t corrupted = 0, next_due = 0;
+  for (const auto& r : reads) {
+    if (!r.accepted) continue;
+    const auto it = written.find(r.word);
+    const std::uint64_t n = it == written.end() ? 0 : it->second;
+    if (it == written.end() || n < next_due) {
+      ++corrupted;
+      continue;
+    }
+    corrupted += n - next_due;
+    next_due = n + 1;
+  }
+  return corrupted;
+}
+
+// 40 pointer bit flips at distinct random edges of the faulty side's clock; `acted` counts those applied.
+std::vector<Flip> plant_flips(AsyncFifo& model, AsyncFifo::Side side, const Clock& sclk, std::size_t nside,
+                              unsigned asize, std::mt19937_64& rng, int& acted) {
+  std::vector<Flip> flips;
+  for (int i = 0; i < 40; ++i) {
+    const std::uint64_t e = 50 + rng() % (nside - 100);
+    const unsigned bit = static_cast<unsigned>(rng() % (asize + 1));
+    bool dup = false;
+    for (const Flip& f : flips) dup = dup || f.edge == e;
+    if (dup) continue;
+    flips.push_back({e, bit});
+    model.add_sync_flip(side, sclk.edge(e), bit, [&acted](ps_t) { ++acted; });
+  }
+  return flips;
+}
+
 void run_case(const FaultCase& fc) {
   std::mt19937_64 rng(fc.seed);
   const unsigned depth = 8, asize = 3;
@@ -50,10 +89,7 @@ void run_case(const FaultCase& fc) {
   for (std::size_t k = 0; k < nw; ++k) wdata[k] = static_cast<std::uint32_t>(k + 1);  // unique, 0: never written
 
   AsyncFifo::Config cfg;
-  cfg.name = "faulty";
-  cfg.depth = depth;
-  cfg.wclk = wclk;
-  cfg.rclk = rclk;
+  cfg.name = "faulty"; cfg.depth = depth; cfg.wclk = wclk; cfg.rclk = rclk;
   AsyncFifo model(cfg);
   VecSchedule wsched(winc, wdata), rsched(rinc, wdata);
   if (fc.mode == Mode::kWriterAttached) model.attach(AsyncFifo::kWrite, &wsched);
@@ -62,24 +98,11 @@ void run_case(const FaultCase& fc) {
   const AsyncFifo::Side side = fc.side == 0 ? AsyncFifo::kWrite : AsyncFifo::kRead;
   const Clock& sclk = fc.side == 0 ? wclk : rclk;
   const std::size_t nside = fc.side == 0 ? nw : nr;
-  ps_t late_from = 0, late_to = 0;
-  std::vector<Flip> flips;
   int acted = 0;
-  if (fc.late) {
-    late_from = span / 4;
-    late_to = span / 2;
-    model.add_sync_late(side, late_from, late_to, [&](ps_t) { ++acted; });
-  } else {
-    for (int i = 0; i < 40; ++i) {
-      const std::uint64_t e = 50 + rng() % (nside - 100);
-      const unsigned bit = static_cast<unsigned>(rng() % (asize + 1));
-      bool dup = false;
-      for (const Flip& f : flips) dup = dup || f.edge == e;
-      if (dup) continue;
-      flips.push_back({e, bit});
-      model.add_sync_flip(side, sclk.edge(e), bit, [&](ps_t) { ++acted; });
-    }
-  }
+  const ps_t late_from = fc.late ? span / 4 : 0, late_to = fc.late ? span / 2 : 0;
+  std::vector<Flip> flips;
+  if (fc.late) model.add_sync_late(side, late_from, late_to, [&](ps_t) { ++acted; });
+  else flips = plant_flips(model, side, sclk, nside, asize, rng, acted);
 
   RefAsyncFifo ref(depth, 32);
   std::vector<VecSchedule::Out> ref_w, ref_r;
@@ -134,15 +157,8 @@ void run_case(const FaultCase& fc) {
   model.advance_attached_to(std::min(wclk.edge(kw), rclk.edge(kr)));
   const VecSchedule* attached = fc.mode == Mode::kWriterAttached ? &wsched : fc.mode == Mode::kReaderAttached ? &rsched : nullptr;
   if (attached) {
-    const auto& want = fc.mode == Mode::kWriterAttached ? ref_w : ref_r;
-    ASSERT_EQ(attached->out.size(), want.size());
-    for (std::size_t j = 0; j < want.size(); ++j) {
-      ASSERT_EQ(attached->out[j].edge, want[j].edge);
-      ASSERT_EQ(attached->out[j].accepted, want[j].accepted) << "attached access at edge " << want[j].edge;
-      if (fc.mode == Mode::kReaderAttached) {
-        ASSERT_EQ(attached->out[j].word, want[j].word) << "at edge " << want[j].edge;
-      }
-    }
+    ASSERT_NO_FATAL_FAILURE(expect_outcomes(*attached, fc.mode == Mode::kWriterAttached ? ref_w : ref_r,
+                                            fc.mode == Mode::kReaderAttached));
   }
   EXPECT_EQ(model.stats().overflow.count, ref_ovf);
   EXPECT_EQ(model.stats().underflow.count, ref_udf);
@@ -150,24 +166,7 @@ void run_case(const FaultCase& fc) {
   EXPECT_GT(empty_edges, 10u);
   EXPECT_GT(acted, 0);
 
-  // Corrupted words, from the reference's data: the reads should return the written words in
-  // order, each once. A read of anything older (or of a slot never written) is one corrupted
-  // word; a read of a newer one skips the words in between, each corrupted.
-  std::unordered_map<std::uint32_t, std::uint64_t> written;  // word -> write number
-  for (const auto& w : ref_w)
-    if (w.accepted) written.emplace(w.word, written.size());
-  std::uint64_t want_corrupted = 0, next_due = 0;
-  for (const auto& r : ref_r) {
-    if (!r.accepted) continue;
-    const auto it = written.find(r.word);
-    const std::uint64_t n = it == written.end() ? 0 : it->second;
-    if (it == written.end() || n < next_due) {
-      ++want_corrupted;
-      continue;
-    }
-    want_corrupted += n - next_due;
-    next_due = n + 1;
-  }
+  const std::uint64_t want_corrupted = corrupted_words(ref_w, ref_r);
   EXPECT_EQ(model.stats().corrupted.count, want_corrupted);
   if (fc.late) {
     EXPECT_EQ(want_corrupted, 0u);  // an older pointer only delays flags
